@@ -1,0 +1,75 @@
+"""Factors F (where S and S' differ), critical factors F_C, and the explanation E_S."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_serializer
+
+from cemrs_core.foil import FoilQuestion
+from cemrs_core.solution import Infeasibility, Solution
+
+FactorKind = Literal["allocation", "makespan", "task_time", "robot_makespan"]
+
+
+def relative_change(system: float, foil: float) -> float:
+    """(x' - x) / x; 0 -> positive is +inf, 0 -> 0 is 0 (the contract's rule)."""
+    if system == 0:
+        return 0.0 if foil == 0 else math.inf
+    return (foil - system) / system
+
+
+class Factor(BaseModel):
+    """One way S' differs from S (``system`` and ``foil`` are the values compared).
+
+    For ``allocation`` factors the values are the coalitions (robot names) and
+    ``change`` is None. For the others they are seconds and ``change`` is the relative
+    difference; an infinite change (a robot that becomes busy) serialises as null with
+    ``infinite: true``, since JSON has no infinity.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    kind: FactorKind
+    subject: str | None
+    system: Any
+    foil: Any
+    change: float | None
+    critical: bool = False
+
+    @property
+    def infinite(self) -> bool:
+        return self.change is not None and math.isinf(self.change)
+
+    @field_serializer("change")
+    def _json_change(self, v: float | None) -> float | None:
+        return None if v is None or math.isinf(v) else v
+
+    def to_json(self) -> dict[str, Any]:
+        d = self.model_dump(mode="json")
+        if self.infinite:
+            d["infinite"] = True
+        return d
+
+
+class Explanation(BaseModel):
+    """What an explainer answers to a foil: S', its feasibility, the factors and the text."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    explainer: str
+    foil: list[FoilQuestion]
+    system: Solution
+    foil_solution: Solution | None
+    feasible: bool
+    infeasibility: list[Infeasibility] = Field(default_factory=list)
+    factors: list[Factor] = Field(default_factory=list)
+    text: str
+    notes: list[str] = Field(default_factory=list)  # e.g. questions that asked nothing new
+    details: dict[str, Any] = Field(default_factory=dict)  # explainer-specific extras
+    stats: dict[str, Any] = Field(default_factory=dict)
+
+    @property
+    def critical(self) -> list[Factor]:
+        return [f for f in self.factors if f.critical]

@@ -1,0 +1,130 @@
+"""The hooks a cemrs plugin may implement. Each returns a list of descriptors.
+
+A plugin is any module (or object) with functions marked ``@cemrs_core.hookimpl``,
+declared as an entry point in group ``cemrs``::
+
+    [project.entry-points.cemrs]
+    myplanner = "my_package.plugin"
+
+Every hook is called with no arguments and may return any number of descriptors.
+Two plugins that give the same name for the same kind are an error naming both.
+"""
+
+from __future__ import annotations
+
+import pluggy
+
+from cemrs_core.descriptors import (
+    ComparatorSpec,
+    ExplainerSpec,
+    FilterSpec,
+    PlannerSpec,
+    ScenarioReaderSpec,
+    TemplatePackSpec,
+)
+
+hookspec = pluggy.HookspecMarker("cemrs")
+
+
+@hookspec
+def cemrs_planners() -> list[PlannerSpec]:
+    """Planners: solve a domain and complete a foil allocation.
+
+    :return: descriptors whose ``factory(options, seed)`` returns a ``Planner``.
+
+    Example::
+
+        from cemrs_core import hookimpl, PlannerSpec
+
+        class Greedy:
+            def plan(self, domain): ...
+            def complete(self, domain, allocation, orders=None): ...
+
+        @hookimpl
+        def cemrs_planners():
+            return [PlannerSpec(name="greedy", description="one robot per task",
+                                factory=lambda options, seed: Greedy())]
+    """
+    raise AssertionError("hookspec body never runs")
+
+
+@hookspec
+def cemrs_explainers() -> list[ExplainerSpec]:
+    """Explainers: answer foil questions about the system's solution.
+
+    :return: descriptors whose ``factory(options)`` returns an ``Explainer``.
+
+    Example::
+
+        @hookimpl
+        def cemrs_explainers():
+            return [ExplainerSpec(name="terse", description="makespan only",
+                                  factory=lambda options: Terse(), templates=("terse",))]
+    """
+    raise AssertionError("hookspec body never runs")
+
+
+@hookspec
+def cemrs_comparators() -> list[ComparatorSpec]:
+    """Comparators: list the factors F in which S and S' differ.
+
+    :return: descriptors whose ``factory()`` returns a ``Comparator``.
+
+    Example::
+
+        @hookimpl
+        def cemrs_comparators():
+            return [ComparatorSpec(name="makespan-only", description="lambda only",
+                                   factory=MakespanOnly)]
+    """
+    raise AssertionError("hookspec body never runs")
+
+
+@hookspec
+def cemrs_filters() -> list[FilterSpec]:
+    """Filters: mark which factors are critical (F_C) given the threshold Z.
+
+    :return: descriptors whose ``factory()`` returns a ``Filter``.
+
+    Example::
+
+        @hookimpl
+        def cemrs_filters():
+            return [FilterSpec(name="all", description="every factor is critical",
+                               factory=KeepAll)]
+    """
+    raise AssertionError("hookspec body never runs")
+
+
+@hookspec
+def cemrs_template_packs() -> list[TemplatePackSpec]:
+    """Template packs: jinja2 templates that word explanations, one per explanation part.
+
+    :return: descriptors naming the package and folder holding ``NAME.j2`` files.
+
+    Example::
+
+        @hookimpl
+        def cemrs_template_packs():
+            return [TemplatePackSpec(name="de", description="Deutsch",
+                                     package="cemrs_templates_de", directory="templates")]
+    """
+    raise AssertionError("hookspec body never runs")
+
+
+@hookspec
+def cemrs_scenario_readers() -> list[ScenarioReaderSpec]:
+    """Readers for problem files in formats other than cemrs scenario format 1.
+
+    :return: descriptors whose ``accepts(path, head)`` recognises a file and
+        ``read(path, options)`` returns a ``Domain``.
+
+    Example::
+
+        @hookimpl
+        def cemrs_scenario_readers():
+            return [ScenarioReaderSpec(name="csv", description="robots.csv + tasks.csv",
+                                       accepts=lambda p, head: p.suffix == ".csv",
+                                       read=read_csv_problem)]
+    """
+    raise AssertionError("hookspec body never runs")

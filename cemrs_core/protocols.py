@@ -1,0 +1,88 @@
+"""What a plugin's objects must do. Structural (``typing.Protocol``): no base class needed."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+from cemrs_core.domain import Domain
+from cemrs_core.explanation import Explanation, Factor
+from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.solution import Allocation, Solution
+
+Question = WhyNot | Why | Instead | Order
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """Solves a domain, and completes a given allocation into a solution.
+
+    Both return a ``Solution``; an infeasible one carries its reasons instead of raising.
+    ``stats`` on the returned solution reports the work done (``plan_seconds`` at least).
+    """
+
+    def plan(self, domain: Domain) -> Solution:
+        """The system solution S for D."""
+        ...
+
+    def complete(
+        self,
+        domain: Domain,
+        allocation: Allocation,
+        orders: Sequence[tuple[str, str]] | None = None,
+    ) -> Solution:
+        """S' for A' exactly as given: its best schedule and motion plans, or why none.
+
+        ``orders`` holds (first, second) pairs: ``first`` must finish before ``second``
+        starts, in addition to the task network.
+        """
+        ...
+
+
+@runtime_checkable
+class Comparator(Protocol):
+    def compare(self, domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
+        """Every factor in which the two (feasible) solutions differ, none marked critical."""
+        ...
+
+
+@runtime_checkable
+class Filter(Protocol):
+    def select(self, factors: Sequence[Factor], threshold: float) -> list[Factor]:
+        """The same factors, each with ``critical`` set."""
+        ...
+
+
+@runtime_checkable
+class Renderer(Protocol):
+    name: str
+
+    def render(self, template: str, **values: Any) -> str:
+        """Render one template of the pack with structured values."""
+        ...
+
+
+@dataclass(frozen=True)
+class ExplainContext:
+    """What an explainer works with: the chosen planner and the chosen components."""
+
+    planner: Planner
+    planner_name: str
+    comparator: Comparator
+    filter: Filter
+    renderer: Renderer
+    threshold: float
+
+
+@runtime_checkable
+class Explainer(Protocol):
+    def explain(
+        self,
+        domain: Domain,
+        system: Solution,
+        foils: Sequence[Question],
+        context: ExplainContext,
+    ) -> Explanation:
+        """Answer the foil questions about S."""
+        ...
