@@ -1,0 +1,142 @@
+"""Reading and writing scenario files (format 1: YAML or JSON).
+
+Every failure is a ``ScenarioError`` with one line naming the file, the entry and the
+problem; a requirement the whole team cannot meet is a warning, not an error.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from cemrs_core.domain import Domain
+from cemrs_core.errors import ScenarioError
+
+log = logging.getLogger("cemrs")
+
+SUFFIXES = (".yaml", ".yml", ".json")
+
+
+def builtin_names() -> list[str]:
+    """Names of the scenarios shipped with cemrs, in natural order (sar-1, sar-2, ...)."""
+    folder = resources.files("cemrs_core.scenarios")
+    names = [p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml")]
+    return sorted(names, key=lambda n: (n.rstrip("0123456789"), int("0" + n[len(n.rstrip("0123456789")):])))
+
+
+def builtin_path(name: str) -> Path:
+    return Path(str(resources.files("cemrs_core.scenarios").joinpath(f"{name}.yaml")))
+
+
+def _format_loc(loc: tuple[Any, ...], data: Any) -> str:
+    """robots[2] (dumptruck1).start, from pydantic's location tuple."""
+    out = ""
+    node = data
+    for part in loc:
+        if isinstance(part, int):
+            name = node[part].get("name") if isinstance(node, list) and part < len(node) and isinstance(node[part], dict) else None
+            out += f"[{part}]" + (f" ({name})" if name else "")
+        elif part in ("PolygonObstacle", "RectObstacle", "function-after[_check(), Domain]"):
+            continue
+        else:
+            out += ("." if out else "") + str(part)
+        try:
+            node = node[part]
+        except (KeyError, IndexError, TypeError):
+            node = None
+    return out
+
+
+def parse_scenario(data: Any, source: str) -> Domain:
+    """Validate already-parsed data as a format-1 domain."""
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{source}: a scenario must be a mapping, got {type(data).__name__}")
+    fmt = data.get("format")
+    if fmt != 1:
+        raise ScenarioError(f"{source}: format: expected 1, got {fmt!r}")
+    try:
+        domain = Domain.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = _format_loc(tuple(err["loc"]), data)
+        msg = err["msg"].removeprefix("Value error, ")
+        if err["type"] == "extra_forbidden":
+            msg = "unknown key"
+        more = f" (and {exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
+        raise ScenarioError(f"{source}: {loc + ': ' if loc else ''}{msg}{more}") from None
+    for task, trait, required, total in domain.unmeetable():
+        log.warning(
+            "%s: task %s requires %s %g but the whole team provides %g; plans will be infeasible",
+            source, task, trait, required, total,
+        )
+    return domain
+
+
+def load_scenario(ref: str | Path) -> Domain:
+    """Load a scenario from a path, or a built-in scenario by name."""
+    path = Path(ref)
+    if not path.exists():
+        if isinstance(ref, str) and ref in builtin_names():
+            path = builtin_path(ref)
+        else:
+            raise ScenarioError(
+                f"{ref}: no such file or built-in scenario; built-in: {', '.join(builtin_names())}"
+            )
+    if path.suffix.lower() not in SUFFIXES:
+        raise ScenarioError(f"{path}: unsupported file type '{path.suffix}'; use .yaml, .yml or .json")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: cannot read: {exc}") from None
+    try:
+        data = json.loads(text) if path.suffix.lower() == ".json" else yaml.safe_load(text)
+    except (json.JSONDecodeError, yaml.YAMLError) as exc:
+        where = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        elif isinstance(exc, json.JSONDecodeError):
+            where = f" at line {exc.lineno}, column {exc.colno}"
+        problem = getattr(exc, "problem", None) or getattr(exc, "msg", str(exc))
+        raise ScenarioError(f"{path}: not valid {'JSON' if path.suffix == '.json' else 'YAML'}{where}: {problem}") from None
+    return parse_scenario(data, str(path))
+
+
+def _tidy(value: Any) -> Any:
+    """Whole floats as ints (600 rather than 600.0), recursively."""
+    if isinstance(value, float) and value.is_integer():
+        return int(value)
+    if isinstance(value, dict):
+        return {k: _tidy(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_tidy(v) for v in value]
+    return value
+
+
+def scenario_data(domain: Domain) -> dict[str, Any]:
+    """The domain as format-1 data: defaults left out, so saved files stay readable."""
+    data = _tidy(domain.model_dump(mode="json", exclude_defaults=True))
+    data = {"format": 1, **{k: v for k, v in data.items() if k != "format"}}
+    data.setdefault("name", domain.name)
+    for rt in data.get("robot_types", {}).values():
+        rt.setdefault("traits", {})
+    return data
+
+
+def save_scenario(domain: Domain, path: str | Path) -> None:
+    """Write format 1 back (YAML, or JSON for a .json path)."""
+    path = Path(path)
+    data = scenario_data(domain)
+    if path.suffix.lower() == ".json":
+        text = json.dumps(data, indent=2) + "\n"
+    else:
+        text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)  # never leave a half-written scenario behind

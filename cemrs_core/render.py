@@ -1,0 +1,78 @@
+"""Rendering explanations from a template pack with jinja2.
+
+A pack is a folder of ``NAME.j2`` templates shipped as package data; ``override_dir``
+lets a user replace single templates of it (``--template-dir``). Templates receive
+structured values (factors, solutions, the domain), never pre-formatted text.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import jinja2
+
+from cemrs_core.descriptors import TemplatePackSpec
+from cemrs_core.errors import PluginError
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.2f}"
+
+
+def _percent(change: float) -> str:
+    if math.isinf(change):
+        return "inf"
+    return f"{abs(change) * 100:.0f}%"
+
+
+def _vector(values: Any) -> str:
+    return "[" + ", ".join(f"{float(v):g}" for v in values) + "]"
+
+
+FILTERS = {"minutes": _minutes, "percent": _percent, "vector": _vector}
+
+
+class JinjaRenderer:
+    """Renders the templates of one pack; every failure names the pack and template."""
+
+    def __init__(self, pack: TemplatePackSpec, override_dir: Path | None = None) -> None:
+        self.name = pack.name
+        loaders: list[jinja2.BaseLoader] = []
+        if override_dir is not None:
+            if not override_dir.is_dir():
+                raise PluginError(f"template directory '{override_dir}' does not exist")
+            loaders.append(jinja2.FileSystemLoader(str(override_dir)))
+        try:
+            loaders.append(jinja2.PackageLoader(pack.package, pack.directory))
+        except (ValueError, ModuleNotFoundError) as exc:
+            raise PluginError(f"template pack '{pack.name}': cannot open {pack.package}/{pack.directory}: {exc}") from None
+        self._env = jinja2.Environment(
+            loader=jinja2.ChoiceLoader(loaders),
+            undefined=jinja2.StrictUndefined,
+            trim_blocks=True,
+            lstrip_blocks=True,
+            keep_trailing_newline=False,
+            autoescape=False,
+        )
+        self._env.filters.update(FILTERS)
+
+    def has(self, template: str) -> bool:
+        try:
+            self._env.get_template(f"{template}.j2")
+        except jinja2.TemplateNotFound:
+            return False
+        return True
+
+    def render(self, template: str, **values: Any) -> str:
+        try:
+            return self._env.get_template(f"{template}.j2").render(**values).rstrip("\n")
+        except jinja2.TemplateNotFound:
+            raise PluginError(f"template pack '{self.name}' has no template '{template}'") from None
+        except jinja2.TemplateSyntaxError as exc:
+            raise PluginError(
+                f"template pack '{self.name}', template '{template}' line {exc.lineno}: {exc.message}"
+            ) from None
+        except jinja2.TemplateError as exc:
+            raise PluginError(f"template pack '{self.name}', template '{template}': {exc}") from None
