@@ -1,0 +1,36 @@
+# Quick start: `make demo` then `make test`. The virtual environment is made on first use.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+SCENARIO ?= sar-1
+FOIL ?= firetruck1 -> D3
+
+.PHONY: demo test lint bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/cemrs scenarios
+	$(BIN)/cemrs plugins
+	$(BIN)/cemrs plan $(SCENARIO)
+	$(BIN)/cemrs explain $(SCENARIO) --foil "$(FOIL)"
+	$(BIN)/cemrs --explainer cmaoe explain $(SCENARIO) --foil "$(FOIL)"
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/mypy cemrs_core plugins/itags/cemrs_itags plugins/cemrs/cemrs_explain plugins/cmaoe/cemrs_cmaoe plugins/templates_en/cemrs_templates_en
+	$(BIN)/lint-imports
+
+bench: $(STAMP)
+	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache .mypy_cache .ruff_cache

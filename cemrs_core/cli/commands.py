@@ -1,0 +1,146 @@
+"""The sub-commands. Each prints one result on stdout; logs go to stderr."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import click
+
+from cemrs_core import pipeline
+from cemrs_core.cli.output import dumps, explain_json, plan_json, plan_text
+from cemrs_core.cli.settings import Settings, absorb, global_options, parse_pairs
+from cemrs_core.errors import FoilError
+from cemrs_core.foil import parse_foil
+from cemrs_core.loader import builtin_names, load_scenario, save_scenario
+from cemrs_core.plugins import KINDS, Plugins
+from cemrs_core.protocols import ExplainContext
+from cemrs_core.sources import open_scenario
+
+
+def _setup(ctx: click.Context, values: dict[str, Any]) -> tuple[Settings, Plugins]:
+    settings = absorb(ctx, values)
+    return settings, Plugins.load()
+
+
+@click.command("plan")
+@click.argument("scenario")
+@global_options
+@click.pass_context
+def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
+    """Plan SCENARIO (a file or a built-in name) and print the system solution S."""
+    s, plugins = _setup(ctx, values)
+    domain = open_scenario(scenario, plugins)
+    planner = plugins.planner(s.planner, parse_pairs(s.planner_opt, "--planner-opt"), s.seed)
+    solution = pipeline.plan(domain, planner, s.planner)
+    if s.format == "json":
+        click.echo(dumps(plan_json(scenario, s.planner, solution, s.no_timings)))
+    else:
+        click.echo(plan_text(domain, solution))
+        click.echo(f"cemrs: planned in {solution.stats.get('plan_seconds', 0.0):.2f} s", err=True)
+
+
+@click.command("explain")
+@click.argument("scenario")
+@click.option("--foil", "foils", multiple=True, required=True, metavar="FOIL",
+              help="A foil question, e.g. 'firetruck1 -> D1' or 'why is firetruck1 not assigned to D1' (repeatable).")
+@global_options
+@click.pass_context
+def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **values: Any) -> None:
+    """Explain the system solution of SCENARIO against a foil."""
+    s, plugins = _setup(ctx, values)
+    domain = open_scenario(scenario, plugins)
+    questions = [parse_foil(text, domain) for text in foils]  # before planning: fail fast
+    if not questions:
+        raise FoilError("give at least one --foil")
+    planner = plugins.planner(s.planner, parse_pairs(s.planner_opt, "--planner-opt"), s.seed)
+    explainer = plugins.explainer(s.explainer, parse_pairs(s.explainer_opt, "--explainer-opt"))
+    context = ExplainContext(
+        planner=planner,
+        planner_name=plugins.planner_spec(s.planner).name,
+        comparator=plugins.comparator(s.comparator),
+        filter=plugins.filter(s.filter),
+        renderer=plugins.renderer(s.templates, s.template_dir),
+        threshold=s.threshold,
+    )
+    system = pipeline.plan(domain, planner, s.planner)
+    result = pipeline.explain(domain, system, questions, explainer, s.explainer, context)
+    if s.format == "json":
+        click.echo(dumps(explain_json(scenario, s.planner, s.threshold, result, s.no_timings)))
+    else:
+        for q in result.foil:
+            click.echo(f"Q: {q.question()}")
+        click.echo(result.text)
+
+
+@click.command("plugins")
+@global_options
+@click.pass_context
+def plugins_cmd(ctx: click.Context, **values: Any) -> None:
+    """List installed plugins: what each provides, its distribution and version."""
+    s, plugins = _setup(ctx, values)
+    infos = plugins.describe()
+    if s.format == "json":
+        click.echo(dumps({"plugins": [
+            {"name": i.name, "distribution": i.distribution, "version": i.version,
+             "hooks": list(i.hooks), "provides": [{"kind": k, "name": n} for k, n in i.provides],
+             "error": i.error}
+            for i in infos
+        ]}))
+        return
+    click.echo(f"{'kind':<16} {'name':<12} {'plugin':<14} {'distribution'}")
+    for i in infos:
+        for kind, name in i.provides:
+            click.echo(f"{kind:<16} {name:<12} {i.name:<14} {i.distribution} {i.version}")
+        if i.error:
+            click.echo(f"{'(failed)':<16} {'-':<12} {i.name:<14} {i.distribution} {i.version}: {i.error}")
+    missing = [k for k in KINDS if not plugins.names(k)]
+    if missing:
+        click.echo(f"(nothing installed for: {', '.join(missing)})")
+
+
+@click.command("scenarios")
+@global_options
+@click.pass_context
+def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
+    """List the built-in scenarios (usable by name as SCENARIO)."""
+    s = absorb(ctx, values)
+    rows = []
+    for name in builtin_names():
+        d = load_scenario(name)
+        rows.append({"name": name, "title": d.name, "robots": len(d.robots), "tasks": len(d.tasks)})
+    if s.format == "json":
+        click.echo(dumps({"scenarios": rows}))
+        return
+    for r in rows:
+        click.echo(f"{r['name']:<8} {r['robots']} robots x {r['tasks']} tasks  {r['title']}")
+
+
+@click.command("import-itags")
+@click.argument("problem", type=click.Path(path_type=Path))
+@click.option("-o", "--output", type=click.Path(path_type=Path), help="Scenario file to write (.yaml or .json).")
+@click.option("--map", "map_", type=click.Path(path_type=Path), help="ROS map_server YAML for the problem's pgm map.")
+@click.option("--traits", default=None, help="Names for the traits, by position: a,b,c.")
+@global_options
+@click.pass_context
+def import_itags_cmd(ctx: click.Context, problem: Path, output: Path | None, map_: Path | None,
+                     traits: str | None, **values: Any) -> None:
+    """Convert an ITAGS (grstapse) problem file into a cemrs scenario."""
+    _, plugins = _setup(ctx, values)
+    reader = plugins.scenario_reader("itags")
+    options: dict[str, Any] = {"map": map_, "traits": traits.split(",") if traits else None, "renames": []}
+    with pipeline.guard("scenario reader", reader.name):
+        domain = reader.read(problem, options)
+    for old, new in options.get("renames", []):
+        click.echo(f"task {old} -> {new}", err=True)
+    if output is None:
+        import yaml
+
+        from cemrs_core.loader import scenario_data
+
+        click.echo(yaml.safe_dump(scenario_data(domain), sort_keys=False, default_flow_style=None, width=100), nl=False)
+    else:
+        if output.exists():
+            click.echo(f"cemrs: overwriting {output}", err=True)
+        save_scenario(domain, output)
+        click.echo(f"cemrs: wrote {output} ({len(domain.robots)} robots, {len(domain.tasks)} tasks)", err=True)

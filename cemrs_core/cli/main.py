@@ -1,0 +1,64 @@
+"""The ``cemrs`` command: errors become one line on stderr and exit status 2."""
+
+from __future__ import annotations
+
+import logging
+import sys
+import traceback
+from typing import Any
+
+import click
+
+from cemrs_core import __version__
+from cemrs_core.cli.commands import explain_cmd, import_itags_cmd, plan_cmd, plugins_cmd, scenarios_cmd
+from cemrs_core.cli.settings import Settings, absorb, global_options
+from cemrs_core.errors import CemrsError
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@global_options
+@click.version_option(__version__, prog_name="cemrs")
+@click.pass_context
+def cli(ctx: click.Context, **values: Any) -> None:
+    """Contrastive explanations of multi-robot plans (CE-MRS).
+
+    Plan a scenario, then ask why the plan is as it is:
+
+      cemrs plan sar-1
+
+      cemrs explain sar-1 --foil "firetruck1 -> D1"
+    """
+    absorb(ctx, values)
+
+
+for command in (plan_cmd, explain_cmd, plugins_cmd, scenarios_cmd, import_itags_cmd):
+    cli.add_command(command)
+
+
+def main(argv: list[str] | None = None) -> None:
+    logging.basicConfig(stream=sys.stderr, level=logging.WARNING, format="cemrs: %(levelname)s: %(message)s")
+    try:
+        cli.main(args=argv, prog_name="cemrs", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("cemrs: aborted", err=True)
+        sys.exit(130)
+    except click.ClickException as exc:
+        exc.show()
+        sys.exit(2)
+    except click.exceptions.Exit as exc:
+        sys.exit(exc.exit_code)
+    except CemrsError as exc:
+        _report(exc)
+        sys.exit(2)
+    except Exception as exc:  # a bug of ours: still one line, with --debug for the trace
+        _report(exc, prefix=f"internal error ({type(exc).__name__}): ")
+        sys.exit(2)
+
+
+def _report(exc: BaseException, prefix: str = "") -> None:
+    ctx = click.get_current_context(silent=True)
+    settings = ctx.find_root().obj if ctx is not None else None
+    debug = "--debug" in sys.argv or (isinstance(settings, Settings) and settings.debug)
+    if debug:
+        traceback.print_exception(exc, file=sys.stderr)
+    click.echo(f"cemrs: error: {prefix}{exc}", err=True)

@@ -1,0 +1,41 @@
+"""Where a SCENARIO argument comes from: a format-1 file, a built-in name, or a file
+in another format that an installed scenario reader understands (an ITAGS problem)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from cemrs_core.domain import Domain
+from cemrs_core.errors import ScenarioError
+from cemrs_core.loader import load_scenario
+from cemrs_core.pipeline import guard
+from cemrs_core.plugins import Plugins
+
+
+def _is_format_1(path: Path, head: bytes) -> bool:
+    if path.suffix.lower() in (".yaml", ".yml"):
+        return True
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return True  # let the format-1 loader report what is wrong with it
+    return not isinstance(data, dict) or "format" in data
+
+
+def open_scenario(ref: str, plugins: Plugins, options: dict[str, Any] | None = None) -> Domain:
+    path = Path(ref)
+    if not path.is_file():
+        return load_scenario(ref)
+    head = path.open("rb").read(4096)
+    if _is_format_1(path, head):
+        return load_scenario(path)
+    for reader in plugins.scenario_readers():
+        with guard("scenario reader", reader.name):
+            accepted = reader.accepts(path, head)
+        if accepted:
+            with guard("scenario reader", reader.name):
+                return reader.read(path, dict(options or {}))
+    names = ", ".join(r.name for r in plugins.scenario_readers()) or "none installed"
+    raise ScenarioError(f"{path}: not a format-1 scenario (no 'format' key) and no scenario reader accepts it (readers: {names})")
