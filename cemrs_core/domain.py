@@ -222,6 +222,12 @@ class Domain(_Model):
         if not self.map.is_free(p):
             raise ValueError(f"{owner} {list(p)} lies inside an obstacle")
 
+    def __eq__(self, other: object) -> bool:
+        # Field-wise: the cached numpy views in __dict__ must not take part.
+        return isinstance(other, Domain) and self.model_dump() == other.model_dump()
+
+    __hash__ = None  # type: ignore[assignment]  # mutable-looking dicts inside: not hashable
+
     # --- derived, read-only views -------------------------------------------------
     @cached_property
     def robot_index(self) -> dict[str, int]:

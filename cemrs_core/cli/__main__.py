@@ -1,0 +1,3 @@
+from cemrs_core.cli.main import main
+
+main()
