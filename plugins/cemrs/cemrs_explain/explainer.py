@@ -1,0 +1,105 @@
+"""The CE-MRS explainer: foil solution, feasibility, comparison, critical factors, text.
+
+It works only through the context's planner, comparator, filter and renderer, so each
+of them can be swapped for another plugin.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from cemrs_core.domain import Domain
+from cemrs_core.errors import CemrsError
+from cemrs_core.explanation import Explanation, Factor
+from cemrs_core.protocols import ExplainContext, Question
+from cemrs_core.solution import Solution
+from cemrs_explain.construct import FoilSolution, construct
+from cemrs_explain.views import (
+    capability_view,
+    infeasibility_views,
+    robot_views,
+    task_time_view,
+    timed_view,
+)
+
+TEMPLATE = "cemrs_explanation"
+# Every template of a pack the English one is made of (the entry point is TEMPLATE).
+TEMPLATES = (TEMPLATE, "cemrs_macros", "cemrs_nothing_new", "cemrs_infeasible", "cemrs_capabilities",
+             "cemrs_schedule", "cemrs_notes")
+BETTER_EPS = 1e-6  # seconds: S' shorter than S by more than this is better than S
+
+
+class CemrsExplainer:
+    """Answers foil questions about S the CE-MRS way (paper Section V)."""
+
+    def explain(self, domain: Domain, system: Solution, foils: Sequence[Question],
+                context: ExplainContext) -> Explanation:
+        if not system.feasible or system.makespan is None:
+            raise CemrsError("the system's solution is infeasible: nothing to contrast a foil with")
+        built = construct(domain, system, foils, context.planner)
+        factors: list[Factor] = []
+        if built.solution is not None and not built.application.changes_nothing:
+            found = context.comparator.compare(domain, system, built.solution)
+            factors = context.filter.select(found, context.threshold)
+        values = template_values(domain, system, foils, built, factors, context.threshold)
+        text = context.renderer.render(TEMPLATE, **values)
+        return Explanation(
+            explainer="cemrs",
+            foil=list(foils),
+            system=system,
+            foil_solution=built.solution,
+            feasible=built.feasible,
+            infeasibility=built.causes,
+            factors=factors,
+            text=text,
+            notes=list(built.application.already),
+            details={
+                "case": values["case"],
+                "trait_order": list(domain.traits),
+                "foil_allocation": built.application.allocation.as_dict(),
+                "orders": [list(o) for o in built.application.orders],
+                "better_than_system": values["better"],
+                "equivalent_within_threshold": values["equivalent"],
+            },
+        )
+
+
+def template_values(domain: Domain, system: Solution, foils: Sequence[Question],
+                    built: FoilSolution, factors: Sequence[Factor],
+                    threshold: float) -> dict[str, Any]:
+    """What every ``cemrs_*`` template receives (see docs/template-packs.md)."""
+    foil = built.solution
+    if built.application.changes_nothing:
+        case = "nothing_new"
+    elif foil is None:
+        case = "infeasible"
+    else:
+        case = "feasible"
+    critical = [f for f in factors if f.critical]
+    makespan = next((timed_view(f) for f in factors if f.kind == "makespan"), None)
+    better = (case == "feasible" and foil is not None and foil.makespan is not None
+              and system.makespan is not None and foil.makespan < system.makespan - BETTER_EPS)
+    return {
+        "case": case,
+        "questions": [q.question() for q in foils],
+        "foil": list(foils),
+        "notes": list(built.application.already),
+        "orders": list(built.application.orders),
+        "threshold": threshold,
+        "traits": list(domain.traits),
+        "domain": domain,
+        "system": system,
+        "foil_solution": foil,
+        "factors": list(factors),
+        "critical": critical,
+        "infeasibility": infeasibility_views(domain, built.causes),
+        "causes": list(built.causes),
+        "capabilities": [capability_view(domain, f) for f in factors if f.kind == "allocation"],
+        "makespan": makespan,
+        "tasks": [task_time_view(domain, f, system, foil) for f in factors
+                  if f.kind == "task_time" and foil is not None],
+        "robots": robot_views(domain, factors, system, foil) if foil is not None else [],
+        "better": better,
+        "equivalent": case == "feasible" and not critical,
+    }

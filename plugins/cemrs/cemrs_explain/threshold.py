@@ -1,0 +1,24 @@
+"""Critical-factor filtering: F_C = F_A plus every F_sigma entry with |change| > Z."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from cemrs_core.explanation import Factor
+
+
+class ThresholdFilter:
+    """Marks every allocation factor critical, and every schedule factor whose relative
+    change exceeds the threshold Z strictly (an infinite change always does)."""
+
+    def select(self, factors: Sequence[Factor], threshold: float) -> list[Factor]:
+        if not threshold >= 0 or math.isinf(threshold):
+            raise ValueError(f"threshold Z must be a finite number >= 0, got {threshold}")
+        return [f.model_copy(update={"critical": is_critical(f, threshold)}) for f in factors]
+
+
+def is_critical(factor: Factor, threshold: float) -> bool:
+    if factor.kind == "allocation":
+        return True
+    return factor.change is not None and abs(factor.change) > threshold

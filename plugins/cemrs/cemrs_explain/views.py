@@ -1,0 +1,152 @@
+"""Structured values handed to the templates: numbers, names and vectors, never text.
+
+A template pack words, orders or leaves out whatever it likes; these views only gather
+what belongs together (a task with its requirement vector and the robot types involved,
+a robot with the time changes of its tasks, the speeds of a task's slowest member).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+from cemrs_core.domain import Domain
+from cemrs_core.explanation import Factor
+from cemrs_core.solution import (
+    EmptyCoalition,
+    Infeasibility,
+    NoMotionPlan,
+    PrecedenceViolation,
+    Solution,
+    TraitDeficit,
+)
+
+
+def type_groups(domain: Domain, robots: Sequence[str]) -> list[dict[str, Any]]:
+    """The robot types among ``robots`` (first-seen order), each once with its vector.
+
+    Q is per type, so a wrong entry shows once per type; ``robots`` names the robots of
+    that type in the group.
+    """
+    groups: dict[str, dict[str, Any]] = {}
+    for name in robots:
+        rtype = domain.robot(name).type
+        if rtype not in groups:
+            groups[rtype] = {"type": rtype, "vector": domain.type_vector(rtype),
+                             "speed": domain.robot_types[rtype].speed, "robots": []}
+        groups[rtype]["robots"].append(name)
+    return list(groups.values())
+
+
+def task_view(domain: Domain, task: str) -> dict[str, Any]:
+    t = domain.task(task)
+    return {"name": task, "kind": t.kind, "requirement": list(domain.Y[domain.task_index[task]]),
+            "duration": t.duration}
+
+
+def capability_view(domain: Domain, factor: Factor) -> dict[str, Any]:
+    """One F_A entry: the task, its requirement, and the robots of S and S' by type."""
+    assert factor.subject is not None
+    system, foil = list(factor.system), list(factor.foil)
+    involved = [r.name for r in domain.robots if r.name in system or r.name in foil]
+    return {
+        "task": task_view(domain, factor.subject),
+        "system": system,
+        "foil": foil,
+        "added": [r for r in foil if r not in system],
+        "removed": [r for r in system if r not in foil],
+        "groups": type_groups(domain, involved),
+        "system_groups": type_groups(domain, system),
+        "foil_groups": type_groups(domain, foil),
+        "factor": factor,
+    }
+
+
+def slowest(domain: Domain, coalition: Sequence[str]) -> dict[str, Any] | None:
+    """The coalition member that sets the pace (lowest speed, then domain order)."""
+    if not coalition:
+        return None
+    name = min(coalition, key=lambda r: (domain.phi[domain.robot_index[r]], domain.robot_index[r]))
+    rtype = domain.robot(name).type
+    return {"robot": name, "type": rtype, "speed": domain.robot_types[rtype].speed}
+
+
+def timed_view(factor: Factor) -> dict[str, Any]:
+    change = factor.change if factor.change is not None else 0.0
+    return {
+        "subject": factor.subject, "system": factor.system, "foil": factor.foil, "change": change,
+        "infinite": math.isinf(change), "critical": factor.critical,
+        "more": change > 0, "less": change < 0, "factor": factor,
+    }
+
+
+def task_time_view(domain: Domain, factor: Factor, system: Solution,
+                   foil: Solution) -> dict[str, Any]:
+    """A task time change, with the slowest member in S and S' and whether it changed."""
+    assert factor.subject is not None
+    view = timed_view(factor)
+    before = slowest(domain, system.allocation.get(factor.subject, []))
+    after = slowest(domain, foil.allocation.get(factor.subject, []))
+    changed = before is not None and after is not None and before["type"] != after["type"]
+    view.update({"task": task_view(domain, factor.subject), "slowest_system": before,
+                 "slowest_foil": after, "slowest_changed": changed})
+    return view
+
+
+def robot_views(domain: Domain, factors: Sequence[Factor], system: Solution,
+                foil: Solution) -> list[dict[str, Any]]:
+    """Each robot's makespan change and, under it, the time changes of its tasks in S'.
+
+    A task appears under every robot of its coalition in S' (so every task of S' appears
+    at least once); ``idle``/``busy`` mark a robot that loses or gains all its work.
+    """
+    task_factors = {f.subject: f for f in factors if f.kind == "task_time"}
+    out = []
+    for f in factors:
+        if f.kind != "robot_makespan" or f.subject is None:
+            continue
+        view = timed_view(f)
+        route = foil.robots[f.subject].route if f.subject in foil.robots else []
+        tasks = [task_time_view(domain, task_factors[t], system, foil)
+                 for t in route if t in task_factors]
+        rtype = domain.robot(f.subject).type
+        view.update({
+            "robot": f.subject, "type": rtype, "speed": domain.robot_types[rtype].speed,
+            "idle": f.system > 0 and f.foil == 0, "busy": f.system == 0 and f.foil > 0,
+            "tasks": tasks, "critical_tasks": [t for t in tasks if t["critical"]],
+            "shown": f.critical or any(t["critical"] for t in tasks),
+        })
+        out.append(view)
+    return out
+
+
+def infeasibility_views(domain: Domain, causes: Sequence[Infeasibility]) -> list[dict[str, Any]]:
+    """Causes grouped for reading: per uncovered task its shortfalls and coalition types."""
+    out: list[dict[str, Any]] = []
+    deficits: dict[str, dict[str, Any]] = {}
+    for cause in causes:
+        if isinstance(cause, TraitDeficit):
+            if cause.task not in deficits:
+                deficits[cause.task] = {
+                    "kind": "trait_deficit", "task": task_view(domain, cause.task),
+                    "coalition": list(cause.coalition),
+                    "groups": type_groups(domain, cause.coalition), "shortfalls": [],
+                }
+                out.append(deficits[cause.task])
+            deficits[cause.task]["shortfalls"].append(
+                {"trait": cause.trait, "required": cause.required, "provided": cause.provided})
+        elif isinstance(cause, EmptyCoalition):
+            task = task_view(domain, cause.task)
+            needs = [{"trait": u, "required": v} for u, v in zip(domain.traits, task["requirement"],
+                                                                  strict=True) if v > 0]
+            out.append({"kind": "empty_coalition", "task": task, "needs": needs})
+        elif isinstance(cause, PrecedenceViolation):
+            direct = (cause.before, cause.after) in set(domain.precedence)
+            out.append({"kind": "precedence", "before": cause.before, "after": cause.after,
+                        "cycle": cause.cycle, "in_network": direct})
+        elif isinstance(cause, NoMotionPlan):
+            rtype = domain.robot(cause.robot).type
+            out.append({"kind": "no_motion_plan", "robot": cause.robot, "type": rtype,
+                        "from": list(cause.from_), "to": list(cause.to), "task": cause.task})
+    return out

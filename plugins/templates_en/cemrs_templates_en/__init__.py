@@ -1,0 +1,1 @@
+"""The English template pack ``en``: the wording of every cemrs explanation."""
