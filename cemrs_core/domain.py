@@ -8,15 +8,31 @@ never silently refers to a domain that changed under it.
 from __future__ import annotations
 
 import math
+import os
 import re
 from functools import cached_property
-from typing import Annotated, Literal
+from pathlib import Path
+from typing import Annotated, Any, Literal
 
 import networkx as nx
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    SerializationInfo,
+    SerializerFunctionWrapHandler,
+    StrictBool,
+    ValidationInfo,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
 
+from cemrs_core.errors import ScenarioError
 from cemrs_core.geometry import Point, point_in_polygon, segment_hits_polygon
+from cemrs_core.gridmap import OccupancyGrid, load_grid
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
 
@@ -57,10 +73,34 @@ Obstacle = PolygonObstacle | RectObstacle
 
 
 class Map(_Model):
-    """Rectangular bounds and polygonal obstacles (metres)."""
+    """The map, in one of three kinds (metres):
+
+    - polygon map: ``bounds`` and polygonal / rectangular ``obstacles``;
+    - grid map: ``grid``, a ROS map_server YAML (path as written in the scenario,
+      resolved against the scenario's folder, given as validation context
+      ``{"base_dir": ...}``); ``bounds`` are the image's extent;
+    - free space: ``free: true`` with ``bounds`` (or simply bounds and no obstacles).
+    """
 
     bounds: tuple[float, float, float, float]  # xmin, ymin, xmax, ymax
     obstacles: list[Obstacle] = Field(default_factory=list)
+    grid: str | None = None
+    free: StrictBool = False
+
+    _grid: OccupancyGrid | None = PrivateAttr(default=None)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _grid_bounds(cls, data: Any, info: ValidationInfo) -> Any:
+        """A grid map's bounds are the image's extent, read from the map file."""
+        if not isinstance(data, dict) or data.get("grid") is None:
+            return data
+        if not isinstance(data["grid"], str):
+            raise ValueError(f"grid: expected the path of a map_server YAML, got {data['grid']!r}")
+        for key in ("bounds", "obstacles", "free"):
+            if data.get(key):
+                raise ValueError(f"a grid map takes no {key} (they come from the map file)")
+        return {**data, "bounds": _load_grid(data["grid"], info).bounds}
 
     @field_validator("bounds")
     @classmethod
@@ -68,6 +108,61 @@ class Map(_Model):
         if not all(math.isfinite(c) for c in v) or v[2] <= v[0] or v[3] <= v[1]:
             raise ValueError(f"bounds must be [xmin, ymin, xmax, ymax] with max > min, got {list(v)}")
         return v
+
+    @model_validator(mode="after")
+    def _kind(self, info: ValidationInfo) -> Map:
+        if self.grid is not None:
+            self._grid = _load_grid(self.grid, info)  # cached: the same object as above
+        elif self.free and self.obstacles:
+            raise ValueError("a free-space map (free: true) takes no obstacles")
+        return self
+
+    @model_serializer(mode="wrap")
+    def _dump(self, handler: SerializerFunctionWrapHandler, info: SerializationInfo) -> Any:
+        data = handler(self)
+        if self._grid is None or not isinstance(data, dict):
+            return data
+        data.pop("bounds", None)
+        data.pop("obstacles", None)
+        data.pop("free", None)
+        data["grid"] = self._grid_ref((info.context or {}).get("base_dir"))
+        return data
+
+    def _grid_ref(self, base_dir: str | Path | None) -> str:
+        """The grid path to write: as written when it still names the same file from
+        base_dir, else relative to base_dir; absolute without a base_dir."""
+        assert self._grid is not None and self._grid.source is not None
+        target = self._grid.source
+        if base_dir is None:
+            return str(target)
+        base = Path(base_dir).resolve()
+        written = Path(self.grid or "")
+        if (base / written).resolve() == target:  # as written (absolute stays absolute)
+            return self.grid or ""
+        try:
+            return os.path.relpath(target, base)
+        except ValueError:  # another drive (Windows)
+            return str(target)
+
+    @property
+    def kind(self) -> Literal["polygon", "grid", "free"]:
+        if self._grid is not None:
+            return "grid"
+        return "polygon" if self.obstacles else "free"
+
+    @property
+    def occupancy(self) -> OccupancyGrid | None:
+        """The occupancy grid of a grid map (None for the other kinds)."""
+        return self._grid
+
+    @property
+    def cell_size(self) -> float | None:
+        """Metres per cell of a grid map: the resolution a motion validity check needs."""
+        return self._grid.resolution if self._grid is not None else None
+
+    @cached_property
+    def _occ(self) -> OccupancyGrid | None:
+        return self._grid  # a plain attribute afterwards: private ones are slow to read
 
     @cached_property
     def polygons(self) -> list[list[Point]]:
@@ -86,7 +181,10 @@ class Map(_Model):
         return x0 <= p[0] <= x1 and y0 <= p[1] <= y1
 
     def is_free(self, p: Point) -> bool:
-        """Inside the bounds and outside (not touching) every obstacle."""
+        """Inside the bounds and outside (not touching) every obstacle / in a free cell."""
+        grid = self._occ
+        if grid is not None:
+            return grid.is_free(p)
         if not self.in_bounds(p):
             return False
         for (bx0, by0, bx1, by1), poly in zip(self._boxes, self.polygons, strict=True):
@@ -96,6 +194,9 @@ class Map(_Model):
 
     def segment_free(self, a: Point, b: Point) -> bool:
         """True when the straight segment ab stays in free space."""
+        grid = self._occ
+        if grid is not None:
+            return grid.segment_free(a, b)
         if not (self.in_bounds(a) and self.in_bounds(b)):
             return False
         lo_x, hi_x = min(a[0], b[0]), max(a[0], b[0])
@@ -106,6 +207,17 @@ class Map(_Model):
             if segment_hits_polygon(a, b, poly):
                 return False
         return True
+
+
+def _load_grid(ref: str, info: ValidationInfo | None) -> OccupancyGrid:
+    path = Path(ref)
+    base = (info.context or {}).get("base_dir") if info is not None else None
+    if not path.is_absolute() and base is not None:
+        path = Path(base) / path
+    try:
+        return load_grid(path)
+    except ScenarioError as exc:
+        raise ValueError(f"grid {ref}: {exc}") from None
 
 
 class RobotType(_Model):
@@ -190,7 +302,9 @@ class Domain(_Model):
         for t in self.tasks:
             for k in t.requires:
                 if k not in known:
-                    raise ValueError(f"tasks.{t.name}: unknown trait '{k}' in requires; traits: {', '.join(self.traits)}")
+                    raise ValueError(
+                        f"tasks.{t.name}: unknown trait '{k}' in requires; traits: {', '.join(self.traits)}"
+                    )
         names = {t.name for t in self.tasks}
         for i, (a, b) in enumerate(self.precedence):
             for n in (a, b):

@@ -40,7 +40,8 @@ def _format_loc(loc: tuple[Any, ...], data: Any) -> str:
     node = data
     for part in loc:
         if isinstance(part, int):
-            name = node[part].get("name") if isinstance(node, list) and part < len(node) and isinstance(node[part], dict) else None
+            entry = node[part] if isinstance(node, list) and part < len(node) else None
+            name = entry.get("name") if isinstance(entry, dict) else None
             out += f"[{part}]" + (f" ({name})" if name else "")
         elif part in ("PolygonObstacle", "RectObstacle", "function-after[_check(), Domain]"):
             continue
@@ -53,15 +54,18 @@ def _format_loc(loc: tuple[Any, ...], data: Any) -> str:
     return out
 
 
-def parse_scenario(data: Any, source: str) -> Domain:
-    """Validate already-parsed data as a format-1 domain."""
+def parse_scenario(data: Any, source: str, base_dir: str | Path | None = None) -> Domain:
+    """Validate already-parsed data as a format-1 domain.
+
+    ``base_dir`` is the folder relative paths in the scenario (a grid map) start from."""
     if not isinstance(data, dict):
         raise ScenarioError(f"{source}: a scenario must be a mapping, got {type(data).__name__}")
     fmt = data.get("format")
     if fmt != 1:
         raise ScenarioError(f"{source}: format: expected 1, got {fmt!r}")
     try:
-        domain = Domain.model_validate(data)
+        context = {"base_dir": Path(base_dir)} if base_dir is not None else None
+        domain = Domain.model_validate(data, context=context)
     except ValidationError as exc:
         err = exc.errors()[0]
         loc = _format_loc(tuple(err["loc"]), data)
@@ -104,8 +108,9 @@ def load_scenario(ref: str | Path) -> Domain:
         elif isinstance(exc, json.JSONDecodeError):
             where = f" at line {exc.lineno}, column {exc.colno}"
         problem = getattr(exc, "problem", None) or getattr(exc, "msg", str(exc))
-        raise ScenarioError(f"{path}: not valid {'JSON' if path.suffix == '.json' else 'YAML'}{where}: {problem}") from None
-    return parse_scenario(data, str(path))
+        kind = "JSON" if path.suffix.lower() == ".json" else "YAML"
+        raise ScenarioError(f"{path}: not valid {kind}{where}: {problem}") from None
+    return parse_scenario(data, str(path), path.parent)
 
 
 def _tidy(value: Any) -> Any:
@@ -119,9 +124,13 @@ def _tidy(value: Any) -> Any:
     return value
 
 
-def scenario_data(domain: Domain) -> dict[str, Any]:
-    """The domain as format-1 data: defaults left out, so saved files stay readable."""
-    data = _tidy(domain.model_dump(mode="json", exclude_defaults=True))
+def scenario_data(domain: Domain, base_dir: str | Path | None = None) -> dict[str, Any]:
+    """The domain as format-1 data: defaults left out, so saved files stay readable.
+
+    A grid map's path is written relative to ``base_dir`` (the folder of the file being
+    written), or absolute without one."""
+    context = {"base_dir": Path(base_dir)} if base_dir is not None else None
+    data = _tidy(domain.model_dump(mode="json", exclude_defaults=True, context=context))
     data = {"format": 1, **{k: v for k, v in data.items() if k != "format"}}
     data.setdefault("name", domain.name)
     for rt in data.get("robot_types", {}).values():
@@ -132,7 +141,7 @@ def scenario_data(domain: Domain) -> dict[str, Any]:
 def save_scenario(domain: Domain, path: str | Path) -> None:
     """Write format 1 back (YAML, or JSON for a .json path)."""
     path = Path(path)
-    data = scenario_data(domain)
+    data = scenario_data(domain, path.parent)
     if path.suffix.lower() == ".json":
         text = json.dumps(data, indent=2) + "\n"
     else:

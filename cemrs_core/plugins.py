@@ -96,7 +96,10 @@ class Plugins:
                 obj = ep.load()
                 plugins.register(obj, ep.name, distribution=dist, version=version)
             except Exception as exc:  # any broken plugin: name it, go on (or stop when strict)
-                message = f"plugin '{ep.name}' from distribution {dist} {version} failed to load: {type(exc).__name__}: {exc}"
+                message = (
+                    f"plugin '{ep.name}' from distribution {dist} {version} failed to load: "
+                    f"{type(exc).__name__}: {exc}"
+                )
                 if strict:
                     raise PluginError(message) from exc
                 log.warning("%s (skipped; CEMRS_STRICT_PLUGINS=1 makes this an error)", message)

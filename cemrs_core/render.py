@@ -47,7 +47,8 @@ class JinjaRenderer:
         try:
             loaders.append(jinja2.PackageLoader(pack.package, pack.directory))
         except (ValueError, ModuleNotFoundError) as exc:
-            raise PluginError(f"template pack '{pack.name}': cannot open {pack.package}/{pack.directory}: {exc}") from None
+            where = f"{pack.package}/{pack.directory}"
+            raise PluginError(f"template pack '{pack.name}': cannot open {where}: {exc}") from None
         self._env = jinja2.Environment(
             loader=jinja2.ChoiceLoader(loaders),
             undefined=jinja2.StrictUndefined,

@@ -38,4 +38,6 @@ def open_scenario(ref: str, plugins: Plugins, options: dict[str, Any] | None = N
             with guard("scenario reader", reader.name):
                 return reader.read(path, dict(options or {}))
     names = ", ".join(r.name for r in plugins.scenario_readers()) or "none installed"
-    raise ScenarioError(f"{path}: not a format-1 scenario (no 'format' key) and no scenario reader accepts it (readers: {names})")
+    raise ScenarioError(
+        f"{path}: not a format-1 scenario (no 'format' key) and no scenario reader accepts it (readers: {names})"
+    )

@@ -75,7 +75,8 @@ def plugin_site(tmp_path: Path):
     """Install throw-away plugin distributions; returns (install, env for the CLI)."""
     site = tmp_path / "site"
 
-    def install(dist: str, modules: dict[str, str], entry_points: dict[str, str], version: str = "0.1") -> dict[str, str]:
+    def install(dist: str, modules: dict[str, str], entry_points: dict[str, str],
+                version: str = "0.1") -> dict[str, str]:
         install_dist(site, dist, modules, entry_points, version)
         return {"PYTHONPATH": os.pathsep.join([str(site), os.environ.get("PYTHONPATH", "")])}
 

@@ -39,11 +39,13 @@ _OPTIONS: list[Callable[[F], F]] = [
     click.option("--template-dir", default=None, type=click.Path(path_type=Path),
                  help="Folder of NAME.j2 files overriding single templates of the pack."),
     click.option("-Z", "--threshold", default=None, type=float, help="Critical-factor threshold Z (default: 0.1)."),
-    click.option("--format", "format_", default=None, type=click.Choice(["text", "json"]), help="Output format (default: text)."),
+    click.option("--format", "format_", default=None, type=click.Choice(["text", "json"]),
+                 help="Output format (default: text)."),
     click.option("--seed", default=None, type=int, help="Random seed for motion planning (default: 0)."),
     click.option("--planner-opt", multiple=True, metavar="KEY=VALUE", help="Planner option (repeatable)."),
     click.option("--explainer-opt", multiple=True, metavar="KEY=VALUE", help="Explainer option (repeatable)."),
-    click.option("--no-timings", is_flag=True, default=None, help="Leave wall-clock times out of JSON stats (byte-identical output)."),
+    click.option("--no-timings", is_flag=True, default=None,
+                 help="Leave wall-clock times out of JSON stats (byte-identical output)."),
     click.option("--debug", is_flag=True, default=None, help="Show the traceback of an error."),
 ]
 

@@ -189,6 +189,7 @@ def test_disable_plugins_by_environment(monkeypatch):
 def test_core_imports_no_plugin():
     import subprocess
 
-    code = "import cemrs_core.cli.main, cemrs_core.plugins, sys; print(sorted(m for m in sys.modules if m.startswith('cemrs_') and not m.startswith('cemrs_core')))"
+    code = ("import cemrs_core.cli.main, cemrs_core.plugins, sys; "
+            "print(sorted(m for m in sys.modules if m.startswith('cemrs_') and not m.startswith('cemrs_core')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
