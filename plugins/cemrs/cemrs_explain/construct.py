@@ -28,6 +28,7 @@ class FoilSolution:
     solution: Solution | None
     attempt: Solution | None  # what the planner returned, feasible or not
     causes: list[Infeasibility] = field(default_factory=list)
+    unchanged: list[Question] = field(default_factory=list)  # questions that asked nothing new
 
     @property
     def feasible(self) -> bool:
@@ -40,9 +41,11 @@ def construct(domain: Domain, system: Solution, foils: Sequence[Question],
 
     A foil that changes nothing gives S' = S without asking the planner again.
     """
-    application = apply_foils(domain, system.alloc(domain), foils, order_in(system))
+    before = order_in(system)
+    application = apply_foils(domain, system.alloc(domain), foils, before)
+    unchanged = asked_nothing_new(domain, system, foils, before)
     if application.changes_nothing:
-        return FoilSolution(application, system, None)
+        return FoilSolution(application, system, None, unchanged=unchanged)
     own = merge(coverage_causes(domain, application.allocation),
                 precedence_causes(domain, application.orders))
     attempt = planner.complete(domain, application.allocation, list(application.orders) or None)
@@ -53,5 +56,18 @@ def construct(domain: Domain, system: Solution, foils: Sequence[Question],
                          f"into {attempt.alloc(domain)!r}; S' must keep A' exactly as asked")
     causes = merge(own, attempt.infeasibility)
     if attempt.feasible and not causes:
-        return FoilSolution(application, attempt, attempt)
-    return FoilSolution(application, None, attempt, causes)
+        return FoilSolution(application, attempt, attempt, unchanged=unchanged)
+    return FoilSolution(application, None, attempt, causes, unchanged)
+
+
+def asked_nothing_new(domain: Domain, system: Solution, foils: Sequence[Question],
+                      before: Sequence[tuple[str, str]]) -> list[Question]:
+    """The questions that change neither A' nor the orders when applied in their turn."""
+    out: list[Question] = []
+    prev = apply_foils(domain, system.alloc(domain), [], before)
+    for i, q in enumerate(foils):
+        cur = apply_foils(domain, system.alloc(domain), foils[: i + 1], before)
+        if cur.allocation == prev.allocation and cur.orders == prev.orders:
+            out.append(q)
+        prev = cur
+    return out

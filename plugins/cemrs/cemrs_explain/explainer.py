@@ -24,9 +24,9 @@ from cemrs_explain.views import (
 )
 
 TEMPLATE = "cemrs_explanation"
-# Every template of a pack the English one is made of (the entry point is TEMPLATE).
-TEMPLATES = (TEMPLATE, "cemrs_macros", "cemrs_nothing_new", "cemrs_infeasible", "cemrs_capabilities",
-             "cemrs_schedule", "cemrs_notes")
+# The explainer renders only this entry template; how a pack splits it into parts (the
+# English pack includes cemrs_capabilities, cemrs_schedule, ...) is the pack's own affair.
+TEMPLATES = (TEMPLATE,)
 BETTER_EPS = 1e-6  # seconds: S' shorter than S by more than this is better than S
 
 
@@ -85,6 +85,7 @@ def template_values(domain: Domain, system: Solution, foils: Sequence[Question],
         "questions": [q.question() for q in foils],
         "foil": list(foils),
         "notes": list(built.application.already),
+        "unchanged": list(built.unchanged),
         "orders": list(built.application.orders),
         "threshold": threshold,
         "traits": list(domain.traits),

@@ -1,0 +1,1 @@
+"""Template pack ``de``: German wording of CE-MRS explanations (an example pack)."""
