@@ -1,0 +1,89 @@
+"""The CMAoE explainer: P from the foil, the closest feasible S', the objective table.
+
+It uses the context's planner (``complete``, the scheduler that built S) and renderer;
+not the comparator or filter, since CMAoE has its own objective table and reveals
+nothing of the domain D.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from cemrs_cmaoe.options import CmaoeOptions
+from cemrs_cmaoe.property import property_of
+from cemrs_cmaoe.search import SearchResult, closest_solution
+from cemrs_cmaoe.table import ObjectiveTable, objective_factors, objective_table
+from cemrs_core.domain import Domain
+from cemrs_core.errors import CemrsError
+from cemrs_core.explanation import Explanation
+from cemrs_core.protocols import ExplainContext, Question
+from cemrs_core.solution import Solution
+
+TEMPLATE = "cmaoe_explanation"
+TEMPLATES = (TEMPLATE, "cmaoe_table", "cmaoe_cannot_run")
+
+
+class CmaoeExplainer:
+    """Answers "why does S not satisfy P?" the CMAoE way (the paper's baseline)."""
+
+    def __init__(self, options: CmaoeOptions | None = None) -> None:
+        self.options = options or CmaoeOptions()
+
+    def explain(self, domain: Domain, system: Solution, foils: Sequence[Question],
+                context: ExplainContext) -> Explanation:
+        if not system.feasible or system.makespan is None:
+            raise CemrsError("the system's solution is infeasible: nothing to contrast a foil with")
+        prop, application = property_of(domain, system, foils)
+        found = closest_solution(domain, system, prop, context.planner, self.options)
+        foil = found.solution
+        table = objective_table(domain, system, foil) if foil is not None else None
+        text = context.renderer.render(
+            TEMPLATE, table=table, bound=found.bound, distance=found.distance,
+            questions=[q.question() for q in foils],
+        )
+        return Explanation(
+            explainer="cmaoe",
+            foil=list(foils),
+            system=system,
+            foil_solution=foil,
+            feasible=foil is not None,
+            infeasibility=[] if foil is not None else list(found.direct.infeasibility),
+            factors=objective_factors(domain, system, foil) if foil is not None else [],
+            text=text,
+            notes=list(application.already),
+            details=_details(prop.to_json(), found, table),
+            stats=_stats(found),
+        )
+
+
+def _details(prop: dict[str, Any], found: SearchResult, table: ObjectiveTable | None) -> dict[str, Any]:
+    return {
+        "property": prop,
+        "distance": found.distance,
+        "proven_minimal": found.exact,
+        "distance_proven": found.distance_proven,
+        "changes": [{"task": t, "robot": r, "system": s, "foil": f, "by": by}
+                    for t, r, s, f, by in found.changes],
+        "table": table.to_json() if table is not None else None,
+        "direct": {
+            "distance": found.direct_distance,
+            "allocation": found.direct.allocation,
+            "feasible": found.direct.feasible,
+            "infeasibility": [i.model_dump(mode="json", by_alias=True)
+                              for i in found.direct.infeasibility],
+        },
+        "no_solution_reason": found.reason,
+        "caveats": list(found.caveats),
+    }
+
+
+def _stats(found: SearchResult) -> dict[str, Any]:
+    return {
+        "search": "exact" if found.exact else "bounded",
+        "bound_reason": found.bound,
+        "candidates_scheduled": found.scheduled,
+        "allocations_examined": found.examined,
+        "most_repairs_tried": found.repairs,
+        "banned_pairs": [list(p) for p in found.banned],
+    }

@@ -1,0 +1,25 @@
+"""CMAoE's options, settable from the command line as ``--explainer-opt key=value``."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class CmaoeOptions(BaseModel):
+    """Bounds of the search for S'. Within them the search is exact (see the docs)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    max_repairs: int | None = Field(
+        None, ge=0,
+        description=("most allocation entries the search may change beyond those P fixes "
+                     "(default: no limit); a bound makes the answer 'bounded'"),
+    )
+    max_schedules: int = Field(
+        5000, ge=1,
+        description="most candidate allocations handed to the planner's scheduler",
+    )
+    max_allocations: int = Field(
+        2_000_000, ge=1,
+        description="most coalitions whose coverage is tested (with Q and Y*) while enumerating",
+    )

@@ -1,0 +1,143 @@
+"""The property P a user's foil questions define, and what it fixes of the allocation.
+
+P is read from the same questions CE-MRS takes:
+
+- ``why_not(r, t)`` ("why is r not on t?") asks for A'[t, r] = 1;
+- ``why(r, t)`` asks for A'[t, r] = 0;
+- ``instead(t, r1 -> r2)`` asks for A'[t, r1] = 0 and A'[t, r2] = 1;
+- ``order(first, second)`` asks for ``first`` to finish before ``second`` starts.
+
+Questions are read in order, as ``cemrs_core.foil.apply_foils`` reads them, so a later
+question about the same entry replaces an earlier one; the direct application of P to
+A is then exactly the foil allocation A' of CE-MRS. Every entry a question touches is
+*fixed*; the others are *free* for CMAoE to change.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import networkx as nx
+import numpy as np
+
+from cemrs_core.domain import Domain
+from cemrs_core.errors import FoilError
+from cemrs_core.foil import FoilApplication, Instead, Order, Why, WhyNot, apply_foils
+from cemrs_core.solution import Allocation, Solution
+
+Question = WhyNot | Why | Instead | Order
+EPS = 1e-6  # seconds: a task finishing this close to another's start comes before it
+
+
+@dataclass(frozen=True)
+class Property:
+    """The entries P fixes ((task, robot) -> 0/1, in question order) and its orderings."""
+
+    fixed: tuple[tuple[str, str, int], ...]
+    orders: tuple[tuple[str, str], ...]
+
+    def fixed_map(self) -> dict[tuple[str, str], int]:
+        return {(t, r): v for t, r, v in self.fixed}
+
+    def fixed_mask(self, domain: Domain) -> np.ndarray:
+        """M x N booleans: True where P fixes the entry."""
+        mask = np.zeros((len(domain.tasks), len(domain.robots)), dtype=bool)
+        for t, r, _ in self.fixed:
+            mask[domain.task_index[t], domain.robot_index[r]] = True
+        return mask
+
+    def apply(self, domain: Domain, matrix: np.ndarray) -> np.ndarray:
+        """A copy of the allocation matrix with every fixed entry set (the direct application)."""
+        out = np.array(matrix, dtype=np.int8, copy=True)
+        for t, r, v in self.fixed:
+            out[domain.task_index[t], domain.robot_index[r]] = v
+        return out
+
+    def holds(self, domain: Domain, solution: Solution) -> bool:
+        """Whether a (feasible) solution satisfies P: every fixed entry and every order."""
+        for t, r, v in self.fixed:
+            if (r in solution.allocation.get(t, [])) != bool(v):
+                return False
+        for first, second in self.orders:
+            if solution.tasks[first].finish > solution.tasks[second].start + EPS:
+                return False
+        return True
+
+    def precedence_conflict(self, domain: Domain) -> list[str] | None:
+        """A cycle of T plus P's orders (no allocation can then satisfy P), or None."""
+        if not self.orders:
+            return None
+        graph = nx.DiGraph(domain.network)
+        graph.add_edges_from(self.orders)
+        try:
+            cycle = nx.find_cycle(graph)
+        except nx.NetworkXNoCycle:
+            return None
+        return [str(e[0]) for e in cycle]
+
+    def to_json(self) -> dict[str, Any]:
+        fixed = self.fixed_map()
+        return {
+            "assigned": [[t, r] for (t, r), v in fixed.items() if v == 1],
+            "unassigned": [[t, r] for (t, r), v in fixed.items() if v == 0],
+            "orders": [list(o) for o in self.orders],
+        }
+
+
+def order_in(solution: Solution) -> list[tuple[str, str]]:
+    """Every pair (a, b) of tasks where a finishes before b starts in the solution."""
+    tasks = sorted(solution.tasks.items())
+    return [(a, b) for a, pa in tasks for b, pb in tasks if a != b and pa.finish <= pb.start + EPS]
+
+
+def _check_names(domain: Domain, q: Question) -> None:
+    robots = [r.name for r in domain.robots]
+    tasks = [t.name for t in domain.tasks]
+    names: list[tuple[str, str]] = []
+    if isinstance(q, WhyNot | Why):
+        names = [(q.robot, "robot"), (q.task, "task")]
+    elif isinstance(q, Instead):
+        names = [(q.task, "task"), (q.replaced, "robot"), (q.by, "robot")]
+    else:
+        names = [(q.first, "task"), (q.second, "task")]
+    for name, what in names:
+        valid = robots if what == "robot" else tasks
+        if name not in valid:
+            raise FoilError(f"foil {q.question()!r}: unknown {what} '{name}'; {what}s: {', '.join(valid)}")
+
+
+def property_of(
+    domain: Domain, system: Solution, questions: Sequence[Question]
+) -> tuple[Property, FoilApplication]:
+    """P from the questions, and the questions applied to A (which checks their premises).
+
+    Raises ``FoilError`` as CE-MRS does: unknown names, "instead of r1" when r1 does not
+    do t, a robot replaced by itself, an order of a task before itself.
+    """
+    fixed: dict[tuple[str, str], int] = {}
+    orders: list[tuple[str, str]] = []
+    for q in questions:
+        _check_names(domain, q)
+        if isinstance(q, WhyNot):
+            fixed.pop((q.task, q.robot), None)
+            fixed[(q.task, q.robot)] = 1
+        elif isinstance(q, Why):
+            fixed.pop((q.task, q.robot), None)
+            fixed[(q.task, q.robot)] = 0
+        elif isinstance(q, Instead):
+            for key, value in (((q.task, q.replaced), 0), ((q.task, q.by), 1)):
+                fixed.pop(key, None)
+                fixed[key] = value
+        else:
+            if q.first == q.second:
+                raise FoilError(f"foil {q.question()!r}: a task cannot come before itself")
+            if (q.first, q.second) not in orders:
+                orders.append((q.first, q.second))
+    application = apply_foils(domain, system.alloc(domain), questions, order_in(system))
+    prop = Property(fixed=tuple((t, r, v) for (t, r), v in fixed.items()), orders=tuple(orders))
+    direct = Allocation.from_matrix(prop.apply(domain, system.alloc(domain).matrix(domain)), domain)
+    if direct != application.allocation:  # the two readings of the questions must agree
+        raise AssertionError(f"P applied to A gives {direct}, the foil gives {application.allocation}")
+    return prop, application

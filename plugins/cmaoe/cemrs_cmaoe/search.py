@@ -1,0 +1,264 @@
+"""The search for S': the feasible solution that satisfies P and differs least from S.
+
+Distance is the number of changed entries of the allocation matrix (Hamming distance
+between A and A'); among the closest feasible allocations the shortest makespan wins,
+ties broken by the added (task, robot) entries in domain order. Every candidate is
+completed by the planner's own ``complete`` (the scheduler that built S).
+
+Why the search below is exact (the full argument is in docs/explainer-cmaoe.md).
+Let A0 be A with P's entries set (the direct application); its distance d0 is the
+least any allocation satisfying P can have. The planner's feasibility (problem.md) is
+coverage, precedence and motion. Precedence does not depend on the allocation, and the
+problem.md semantics give two monotonicity properties of a per-(robot, task) motion
+model:
+
+(M1) adding to a feasible allocation a (task, robot) pair S itself uses keeps it feasible;
+(M2) removing a robot from a coalition that stays covered keeps an allocation feasible.
+
+Take a feasible X satisfying P at the least distance. A free entry that X turns from 1
+to 0 could be set back (M1) to get a closer feasible X; a free entry it turns from 0 to
+1 whose task stays covered without it could be dropped (M2). So X is A0 plus, for each
+task A0 leaves uncovered, an *irredundant* set of added robots (each one needed for
+coverage), and nothing else. The search enumerates exactly those candidates by
+increasing number of additions, schedules each, and stops at the first number with a
+feasible candidate after scheduling all candidates of that number. With a motion failure
+of robot r on task t it bans the pair (M3: no feasible allocation puts r on t; this only
+skips candidates, and ends the search when P itself puts r on t).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from itertools import product
+
+import numpy as np
+
+from cemrs_cmaoe.coverage import Coverage
+from cemrs_cmaoe.options import CmaoeOptions
+from cemrs_cmaoe.property import Property
+from cemrs_core.domain import Domain
+from cemrs_core.protocols import Planner
+from cemrs_core.solution import Allocation, NoMotionPlan, Solution
+
+Pair = tuple[int, int]  # (task index, robot index)
+
+
+@dataclass
+class SearchResult:
+    """S' (or None), its distance to S, and how far the search went and what it proved."""
+
+    solution: Solution | None
+    distance: int | None
+    direct: Solution  # the planner's answer for the direct application A0
+    direct_distance: int
+    exact: bool  # proven: nothing closer is feasible, and S' is the shortest of the closest
+    distance_proven: bool  # proven: nothing closer is feasible (true whenever exact)
+    reason: str | None = None  # why no allocation satisfies P (None otherwise)
+    bound: str | None = None  # why the search stopped before it could prove its answer
+    scheduled: int = 0  # candidates handed to the scheduler (the direct application included)
+    examined: int = 0  # coalitions tested for coverage
+    repairs: int = 0  # most free entries changed in a scheduled candidate
+    banned: list[tuple[str, str]] = field(default_factory=list)  # (task, robot) with no motion plan
+    caveats: list[str] = field(default_factory=list)
+    changes: list[tuple[str, str, int, int, str]] = field(default_factory=list)
+    # (task, robot, in S, in S', "property" | "repair") for every entry S' changes
+
+
+def compositions(total: int, caps: Sequence[int]) -> Iterator[tuple[int, ...]]:
+    """Every way to write ``total`` as parts 1 <= part_i <= caps[i], lexicographically."""
+    if not caps:
+        if total == 0:
+            yield ()
+        return
+    rest_max = sum(caps[1:])
+    for first in range(1, caps[0] + 1):
+        rest = total - first
+        if rest < len(caps) - 1 or rest > rest_max:
+            continue
+        for tail in compositions(rest, caps[1:]):
+            yield (first, *tail)
+
+
+class _Search:
+    def __init__(self, domain: Domain, system: Solution, prop: Property, planner: Planner,
+                 options: CmaoeOptions) -> None:
+        self.domain = domain
+        self.planner = planner
+        self.options = options
+        self.prop = prop
+        self.orders = list(prop.orders) or None
+        self.cov = Coverage(domain)
+        self.a = system.alloc(domain).matrix(domain)
+        self.a0 = prop.apply(domain, self.a)
+        self.fixed = prop.fixed_mask(domain)
+        self.d0 = int(np.sum(self.a != self.a0))
+        self.scheduled = 0
+        self.repairs = 0
+        self.banned: set[Pair] = set()
+        self.caveats: list[str] = []
+        self.direct: Solution | None = None
+
+    # --- the planner --------------------------------------------------------------
+    def schedule(self, matrix: np.ndarray) -> Solution:
+        self.scheduled += 1
+        solution = self.planner.complete(self.domain, Allocation.from_matrix(matrix, self.domain),
+                                         self.orders)
+        if not isinstance(solution, Solution):
+            raise TypeError(f"complete() returned {type(solution).__name__}, not a Solution")
+        return solution
+
+    def _motion_pair(self, matrix: np.ndarray, reason: NoMotionPlan) -> Pair | None:
+        d = self.domain
+        if reason.robot not in d.robot_index:
+            return None
+        n = d.robot_index[reason.robot]
+        if reason.task is not None and reason.task in d.task_index:
+            return (d.task_index[reason.task], n)
+        for m, task in enumerate(d.tasks):  # the task whose origin the robot could not reach
+            if matrix[m, n] and tuple(task.origin) == tuple(reason.to):
+                return (m, n)
+        return None
+
+    def learn(self, additions: Sequence[Pair], matrix: np.ndarray, solution: Solution) -> str | None:
+        """Ban the added pairs that have no motion plan; say so when P's own pair has none."""
+        for reason in solution.infeasibility:
+            if not isinstance(reason, NoMotionPlan):
+                continue
+            pair = self._motion_pair(matrix, reason)
+            if pair is None:
+                continue
+            task, robot = self.domain.tasks[pair[0]].name, self.domain.robots[pair[1]].name
+            if pair in additions:
+                self.banned.add(pair)
+            elif self.fixed[pair] and self.a0[pair]:
+                return f"{robot} has no motion plan to {task}, and P assigns {robot} to {task}"
+            elif self.a[pair]:
+                self.caveats.append(
+                    f"the planner found no motion plan for {robot} to {task}, which S itself "
+                    "uses: the per-pair motion model of the proof does not hold here")
+        return None
+
+    # --- results ------------------------------------------------------------------
+    def _result(self, solution: Solution | None, matrix: np.ndarray | None, *, exact: bool,
+                distance_proven: bool, reason: str | None = None,
+                bound: str | None = None) -> SearchResult:
+        assert self.direct is not None
+        exact = exact and not self.caveats and bound is None
+        changes: list[tuple[str, str, int, int, str]] = []
+        if matrix is not None:
+            for m, n in zip(*np.nonzero(matrix != self.a), strict=True):
+                changes.append((self.domain.tasks[m].name, self.domain.robots[n].name,
+                                int(self.a[m, n]), int(matrix[m, n]),
+                                "property" if self.fixed[m, n] else "repair"))
+        return SearchResult(
+            solution=solution,
+            distance=None if matrix is None else int(np.sum(matrix != self.a)),
+            direct=self.direct, direct_distance=self.d0, exact=exact,
+            distance_proven=(distance_proven or exact) and not self.caveats,
+            reason=reason, bound=bound, scheduled=self.scheduled, examined=self.cov.examined,
+            repairs=self.repairs,
+            banned=sorted((self.domain.tasks[m].name, self.domain.robots[n].name)
+                          for m, n in self.banned),
+            caveats=list(self.caveats), changes=changes,
+        )
+
+    def _none(self, reason: str) -> SearchResult:
+        return self._result(None, None, exact=True, distance_proven=True, reason=reason)
+
+    def _bounded(self, bound: str, best: tuple[float, tuple[Pair, ...], Solution] | None,
+                 distance_proven: bool) -> SearchResult:
+        if best is None:
+            return self._result(None, None, exact=False, distance_proven=False, bound=bound)
+        return self._result(best[2], self._with(best[1]), exact=False,
+                            distance_proven=distance_proven, bound=bound)
+
+    def _with(self, additions: Sequence[Pair]) -> np.ndarray:
+        matrix = self.a0.copy()
+        for m, n in additions:
+            matrix[m, n] = 1
+        return matrix
+
+    # --- the search ---------------------------------------------------------------
+    def run(self) -> SearchResult:
+        d = self.domain
+        self.direct = self.schedule(self.a0)
+        cycle = self.prop.precedence_conflict(d)
+        if cycle is not None:
+            path = " -> ".join([*cycle, cycle[0]])
+            return self._none(f"the orders asked for close the cycle {path} with the task network")
+        if self.direct.feasible:
+            return self._result(self.direct, self.a0, exact=True, distance_proven=True)
+        stop = self.learn((), self.a0, self.direct)
+        if stop is not None:
+            return self._none(stop)
+        uncovered = self.cov.uncovered(self.a0)
+        if not uncovered:
+            return self._none("the direct application of P covers every task but cannot be "
+                              "scheduled, and no change of the free entries can repair that")
+        bases: list[list[int]] = []
+        allowed: list[list[int]] = []
+        for m in uncovered:
+            bases.append([int(n) for n in np.flatnonzero(self.a0[m])])
+            allowed.append([n for n in range(len(d.robots))
+                            if not self.a0[m, n] and not self.fixed[m, n]
+                            and (m, n) not in self.banned])
+            team = bases[-1] + allowed[-1]
+            if not self.cov.covers(m, team):
+                short = "; ".join(f"{u} {req:g} required, {got:g} available"
+                                  for u, req, got in self.cov.shortfall(m, team))
+                return self._none(f"no team P allows covers {d.tasks[m].name} ({short or 'no robot allowed'})")
+        return self._levels(uncovered, bases, allowed)
+
+    def _levels(self, uncovered: list[int], bases: list[list[int]],
+                allowed: list[list[int]]) -> SearchResult:
+        opts = self.options
+        covers: dict[tuple[int, int], list[tuple[int, ...]]] = {}
+        caps = [len(a) for a in allowed]
+        for k in range(len(uncovered), sum(caps) + 1):
+            if opts.max_repairs is not None and k > opts.max_repairs:
+                return self._bounded(f"max_repairs={opts.max_repairs} reached before a feasible "
+                                     "candidate was found", None, False)
+            found: list[tuple[float, tuple[Pair, ...], Solution]] = []
+            for parts in compositions(k, caps):
+                lists = []
+                for i, size in enumerate(parts):
+                    if (i, size) not in covers:
+                        if self.cov.examined > opts.max_allocations:
+                            return self._bounded(f"max_allocations={opts.max_allocations} reached",
+                                                 min(found, default=None, key=_key), False)
+                        covers[(i, size)] = list(self.cov.irredundant_additions(
+                            uncovered[i], bases[i], allowed[i], size))
+                    lists.append(covers[(i, size)])
+                for combo in product(*lists):
+                    additions = tuple(sorted((uncovered[i], n) for i, extra in enumerate(combo)
+                                             for n in extra))
+                    if any(p in self.banned for p in additions):
+                        continue
+                    if self.scheduled >= opts.max_schedules:
+                        return self._bounded(f"max_schedules={opts.max_schedules} reached",
+                                             min(found, default=None, key=_key), True)
+                    self.repairs = max(self.repairs, len(additions))
+                    matrix = self._with(additions)
+                    solution = self.schedule(matrix)
+                    if solution.feasible and solution.makespan is not None:
+                        found.append((round(solution.makespan, 6), additions, solution))
+                        continue
+                    stop = self.learn(additions, matrix, solution)
+                    if stop is not None:
+                        return self._none(stop)
+            if found:
+                best = min(found, key=_key)
+                return self._result(best[2], self._with(best[1]), exact=True, distance_proven=True)
+        return self._none("every repair of the direct application (each combination of robots "
+                          "that covers its uncovered tasks) was scheduled and is infeasible")
+
+
+def _key(entry: tuple[float, tuple[Pair, ...], Solution]) -> tuple[float, tuple[Pair, ...]]:
+    return entry[0], entry[1]
+
+
+def closest_solution(domain: Domain, system: Solution, prop: Property, planner: Planner,
+                     options: CmaoeOptions | None = None) -> SearchResult:
+    """The feasible solution closest to S that satisfies P, found by ``planner.complete``."""
+    return _Search(domain, system, prop, planner, options or CmaoeOptions()).run()
