@@ -1,0 +1,110 @@
+"""Benchmark: answering one foil once S is computed (target: median <= 50 ms on 4x7).
+
+For each 4-robot, 7-task problem the system solution S is planned first (not timed);
+then every foil below is answered through the CE-MRS explainer exactly as the CLI does
+(foil construction, scheduling and motion planning of S', comparison, filtering,
+rendering) and ``stats.explain_seconds`` is recorded. The first answer to a foil and the
+median over repeats are both printed.
+
+    .venv/bin/python benchmarks/bench_explain.py [--repeats N] [--seeds N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+from collections.abc import Iterator
+
+from cemrs_core import pipeline
+from cemrs_core.domain import Domain
+from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.loader import builtin_names, load_scenario
+from cemrs_core.plugins import Plugins
+from cemrs_core.protocols import ExplainContext, Question
+from cemrs_core.solution import Solution
+
+TARGET_MS = 50.0
+
+
+def problems(seeds: int) -> Iterator[tuple[str, Domain]]:
+    try:
+        from cemrs_core.generate import sar_problem
+    except ImportError:  # the generator is optional: the built-in scenarios are 4x7 too
+        for name in builtin_names():
+            yield name, load_scenario(name)
+        return
+    for name in builtin_names():
+        yield name, load_scenario(name)
+    for seed in range(seeds):
+        yield f"sar_problem(4, 7, {seed})", sar_problem(4, 7, seed)
+
+
+def foils(domain: Domain, system: Solution) -> list[tuple[str, list[Question]]]:
+    """One foil of each kind, and one with several questions, chosen from S."""
+    alloc = system.alloc(domain)
+    robots = [r.name for r in domain.robots]
+    out: list[tuple[str, list[Question]]] = []
+    for t in domain.tasks:
+        outside = [r for r in robots if r not in alloc.coalition(t.name)]
+        if outside:
+            out.append(("why_not", [WhyNot(robot=outside[0], task=t.name)]))
+            out.append(("instead", [Instead(task=t.name, replaced=alloc.coalition(t.name)[0], by=outside[-1])]))
+            break
+    for t in domain.tasks:
+        if alloc.coalition(t.name):
+            out.append(("why", [Why(robot=alloc.coalition(t.name)[-1], task=t.name)]))
+            break
+    starts = sorted(system.tasks, key=lambda n: (system.tasks[n].start, n))
+    if len(starts) >= 2:
+        a, b = starts[0], starts[-1]
+        out.append(("order", [Order(first=b, second=a)]))
+    if len(out) >= 2:
+        out.append(("several", [*out[0][1], *out[-1][1]]))
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--seeds", type=int, default=4)
+    args = parser.parse_args()
+    plugins = Plugins.load()
+    planner = plugins.planner("itags")
+    explainer = plugins.explainer("cemrs")
+    context = ExplainContext(planner=planner, planner_name="itags", comparator=plugins.comparator("cemrs"),
+                             filter=plugins.filter("threshold"), renderer=plugins.renderer("en"), threshold=0.1)
+    print(f"{'problem':<24} {'foil':<8} {'feasible':<8} {'first ms':>9} {'median ms':>10} {'max ms':>8}")
+    firsts: list[float] = []
+    medians: list[float] = []
+    for name, domain in problems(args.seeds):
+        if len(domain.robots) != 4 or len(domain.tasks) != 7:
+            continue
+        system = pipeline.plan(domain, planner, "itags")
+        if not system.feasible:
+            print(f"{name:<24} (no feasible S: skipped)")
+            continue
+        for kind, questions in foils(domain, system):
+            times = []
+            feasible = False
+            for _ in range(args.repeats):
+                e = pipeline.explain(domain, system, questions, explainer, "cemrs", context)
+                times.append(e.stats["explain_seconds"] * 1000)
+                feasible = e.feasible
+            firsts.append(times[0])
+            medians.append(statistics.median(times))
+            print(f"{name:<24} {kind:<8} {str(feasible):<8} {times[0]:9.1f} {statistics.median(times):10.1f} "
+                  f"{max(times):8.1f}")
+    if not medians:
+        print("no 4x7 problem with a feasible S")
+        return 1
+    overall = statistics.median(medians)
+    first = statistics.median(firsts)
+    verdict = "meets" if overall <= TARGET_MS else "MISSES"
+    print(f"\nexplain_seconds over {len(medians)} foils: median {overall:.1f} ms (first answers: median "
+          f"{first:.1f} ms, max {max(firsts):.1f} ms); {verdict} the {TARGET_MS:.0f} ms target")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
