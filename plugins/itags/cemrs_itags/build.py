@@ -1,0 +1,60 @@
+"""The ``Solution`` S = <A, sigma, M> of a schedule: task times, routes and travel legs."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from cemrs_core import Allocation, Leg, RobotPlan, Solution, TaskPlan
+from cemrs_core.solution import Infeasibility
+from cemrs_itags.paths import MotionPlan
+from cemrs_itags.tables import Tables
+from cemrs_itags.timing import Schedule
+
+
+def _plan(tables: Tables, mobility: str, a: tuple[float, float], b: tuple[float, float]) -> MotionPlan:
+    plan = tables.plans[(mobility, a, b)]  # type: ignore[index]
+    assert plan is not None, "a schedule only uses paths that exist"
+    return plan
+
+
+def feasible_solution(
+    tables: Tables, coalitions: Sequence[Sequence[int]], sched: Schedule, stats: dict[str, Any]
+) -> Solution:
+    domain = tables.domain
+    tasks: dict[str, TaskPlan] = {}
+    for m, task in enumerate(domain.tasks):
+        motion = _plan(tables, tables.coalition_mobility(coalitions[m]), tables.origin[m], tables.end[m])
+        tasks[task.name] = TaskPlan(start=sched.start[m], finish=sched.finish[m],
+                                    duration=sched.duration[m], path=list(motion.path),
+                                    length=motion.length)
+    robots: dict[str, RobotPlan] = {}
+    for n, robot in enumerate(domain.robots):
+        legs: list[Leg] = []
+        here, depart = tables.start[n], 0.0
+        for m in sched.routes[n]:
+            motion = _plan(tables, tables.mobility[n], here, tables.origin[m])
+            legs.append(Leg(to_task=domain.tasks[m].name, to=tables.origin[m], path=list(motion.path),
+                            length=motion.length, depart=depart,
+                            arrive=depart + motion.length / tables.speed[n], from_=here))
+            here, depart = tables.end[m], sched.finish[m]
+        robots[robot.name] = RobotPlan(route=[domain.tasks[m].name for m in sched.routes[n]],
+                                       makespan=sched.robot_makespan(n), legs=legs)
+    allocation = _allocation(tables, coalitions)
+    return Solution(feasible=True, makespan=sched.makespan, allocation=allocation.as_dict(),
+                    tasks=tasks, robots=robots, stats=stats)
+
+
+def infeasible_solution(
+    tables: Tables, coalitions: Sequence[Sequence[int]], reasons: Sequence[Infeasibility],
+    stats: dict[str, Any],
+) -> Solution:
+    return Solution(feasible=False, makespan=None,
+                    allocation=_allocation(tables, coalitions).as_dict(),
+                    infeasibility=list(reasons), stats=stats)
+
+
+def _allocation(tables: Tables, coalitions: Sequence[Sequence[int]]) -> Allocation:
+    domain = tables.domain
+    return Allocation({domain.tasks[m].name: [domain.robots[n].name for n in c]
+                       for m, c in enumerate(coalitions)}, domain)

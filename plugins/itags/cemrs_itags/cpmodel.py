@@ -1,0 +1,171 @@
+"""The CP-SAT model of the timing semantics, for fixed or for free coalitions.
+
+Times are integers of ``resolution`` seconds. Each robot's tasks form a circuit through
+a depot node (its start): an arc depot -> m makes task m its first, m -> k makes k follow
+m, m -> depot makes m its last. The arc literals carry the travel times as conditional
+lower bounds on the shared start of each task, so a coalition starts when its last
+member arrives. Precedence pairs bound starts by finishes; the objective is the
+makespan. With free coalitions (``member[m][n]`` a Boolean variable) the model also
+asks for coverage and gives each task the duration of its slowest member, so the same
+model gives the optimum over all allocations (the reference of the benchmarks).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from ortools.sat.python import cp_model
+
+from cemrs_itags.tables import Tables
+
+Membership = bool | cp_model.IntVar
+TRAIT_SCALE = 10**6  # traits and requirements become integers of 1e-6
+
+
+@dataclass
+class ScheduleModel:
+    model: cp_model.CpModel
+    resolution: float
+    start: list[cp_model.IntVar]
+    duration: list[cp_model.IntVar | int]
+    member: list[list[Membership]]
+    arcs: list[dict[tuple[int, int], cp_model.IntVar]] = field(default_factory=list)  # -1: depot
+    makespan: cp_model.IntVar | None = None
+
+    def units(self, seconds: float) -> int:
+        return int(round(seconds / self.resolution))
+
+
+def build_model(
+    tables: Tables,
+    member: Sequence[Sequence[Membership]],
+    precedence: Sequence[tuple[int, int]],
+    resolution: float,
+    horizon: float,
+    model: cp_model.CpModel | None = None,
+) -> ScheduleModel:
+    """The model for ``member[m][n]`` (True, False or a Boolean variable of ``model``)."""
+    model = model if model is not None else cp_model.CpModel()
+    sm = ScheduleModel(model, resolution, [], [], [list(row) for row in member])
+    top = sm.units(horizon) + 1
+    sm.start = [model.NewIntVar(0, top, f"s{m}") for m in range(tables.n_tasks)]
+    for m in range(tables.n_tasks):
+        sm.duration.append(_duration(sm, tables, m, top))
+    for a, b in sorted(set(precedence)):
+        model.Add(sm.start[b] >= sm.start[a] + sm.duration[a])
+    for n in range(tables.n_robots):
+        sm.arcs.append(_robot_circuit(sm, tables, n))
+    sm.makespan = model.NewIntVar(0, 2 * top, "makespan")
+    for m in range(tables.n_tasks):
+        model.Add(sm.makespan >= sm.start[m] + sm.duration[m])
+    model.Minimize(sm.makespan)
+    return sm
+
+
+def _duration(sm: ScheduleModel, tables: Tables, m: int, top: int) -> cp_model.IntVar | int:
+    row = sm.member[m]
+    fixed = [n for n, x in enumerate(row) if x is True]
+    if all(isinstance(x, bool) for x in row):
+        return sm.units(tables.task_time(m, fixed)) if fixed else 0
+    model = sm.model
+    duration = model.NewIntVar(sm.units(tables.work[m]), top, f"d{m}")
+    ground = [x for n, x in enumerate(row) if x is not False and tables.mobility[n] == "ground"]
+    any_ground: cp_model.IntVar | bool = False
+    if ground:
+        any_ground = model.NewBoolVar(f"ground{m}")
+        model.AddMaxEquality(any_ground, [_as_lit(model, x) for x in ground])
+    for n, x in enumerate(row):
+        if x is False:
+            continue
+        own = tables.task_len[tables.mobility[n]][m]
+        if math.isinf(own):
+            model.Add(_as_lit(model, x) == 0)
+            continue
+        air = tables.task_len["aerial"][m] if "aerial" in tables.task_len else own
+        lit = _as_lit(model, x)
+        model.Add(duration >= sm.units(tables.work[m] + air / tables.speed[n])).OnlyEnforceIf(lit)
+        if ground and not isinstance(any_ground, bool):
+            g_len = tables.task_len["ground"][m]
+            if math.isinf(g_len):
+                model.AddBoolOr([lit.Not(), any_ground.Not()])
+            else:
+                model.Add(duration >= sm.units(tables.work[m] + g_len / tables.speed[n])
+                          ).OnlyEnforceIf([lit, any_ground])
+    return duration
+
+
+def _as_lit(model: cp_model.CpModel, x: Membership) -> cp_model.IntVar:
+    if isinstance(x, bool):
+        lit = model.NewBoolVar("")
+        model.Add(lit == int(x))
+        return lit
+    return x
+
+
+def _robot_circuit(sm: ScheduleModel, tables: Tables, n: int) -> dict[tuple[int, int], cp_model.IntVar]:
+    model = sm.model
+    tasks = [m for m in range(tables.n_tasks) if sm.member[m][n] is not False]
+    if not tasks:
+        return {}
+    arcs: dict[tuple[int, int], cp_model.IntVar] = {}
+    circuit: list[tuple[int, int, cp_model.IntVar]] = []
+    node = {m: i + 1 for i, m in enumerate(tasks)}
+    for m in tasks:
+        x = sm.member[m][n]
+        if x is not True:
+            circuit.append((node[m], node[m], x.Not()))  # type: ignore[union-attr]
+        travel = tables.start_time[n][m]
+        if math.isfinite(travel):
+            lit = model.NewBoolVar(f"r{n}:depot>{m}")
+            model.Add(sm.start[m] >= sm.units(travel)).OnlyEnforceIf(lit)
+            arcs[(-1, m)] = lit
+            circuit.append((0, node[m], lit))
+        back = model.NewBoolVar(f"r{n}:{m}>depot")
+        arcs[(m, -1)] = back
+        circuit.append((node[m], 0, back))
+        for k in tasks:
+            travel = tables.move_time[n][m][k]
+            if k == m or math.isinf(travel):
+                continue
+            lit = model.NewBoolVar(f"r{n}:{m}>{k}")
+            model.Add(
+                sm.start[k] >= sm.start[m] + sm.duration[m] + sm.units(travel)
+            ).OnlyEnforceIf(lit)
+            arcs[(m, k)] = lit
+            circuit.append((node[m], node[k], lit))
+    if any(sm.member[m][n] is not True for m in tasks):
+        idle = model.NewBoolVar(f"r{n}:idle")
+        circuit.append((0, 0, idle))
+        for m in tasks:
+            x = sm.member[m][n]
+            if x is True:
+                model.Add(idle == 0)
+            else:
+                model.AddImplication(idle, x.Not())  # type: ignore[union-attr]
+    model.AddCircuit(circuit)
+    return arcs
+
+
+def routes_of(sm: ScheduleModel, solver: cp_model.CpSolver) -> list[list[int]]:
+    """Each robot's tasks in the order of its circuit in the solver's solution."""
+    routes: list[list[int]] = []
+    for arcs in sm.arcs:
+        nxt = {a: b for (a, b), lit in arcs.items() if solver.BooleanValue(lit)}
+        route: list[int] = []
+        here = nxt.get(-1, -1)
+        while here != -1:
+            route.append(here)
+            here = nxt[here]
+        routes.append(route)
+    return routes
+
+
+def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:
+    """One worker, a fixed seed and a deterministic effort bound: same input, same answer."""
+    solver = cp_model.CpSolver()
+    solver.parameters.num_workers = 1
+    solver.parameters.random_seed = seed
+    solver.parameters.max_deterministic_time = deterministic_seconds
+    return solver

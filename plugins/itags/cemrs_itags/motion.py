@@ -1,0 +1,113 @@
+"""The motion planner: dist(a, b) and its path, for ground and aerial robots.
+
+Aerial robots fly straight. On the ground a query is answered, in this order, by the
+straight segment when it is free; by the PRM* roadmap of the map, pulled tight; as
+unreachable when the free-space raster puts the two points in different components; by
+RRT-Connect (simplified, pulled tight); else as unreachable (None).
+
+Every answer depends only on (map, seed, options, mobility, a, b), so it is cached for
+the whole process: planning the same domain again, or a domain whose speeds were
+edited, reuses every path. Each unordered pair is planned once and the other direction
+is its reverse.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from typing import Literal
+
+from cemrs_itags.ompl_space import FreeSpace, SpaceInformation, derive_seed
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.paths import MotionPlan, tighten
+from cemrs_itags.reach import FreeSpaceComponents
+from cemrs_itags.roadmap import Roadmap
+from cemrs_itags.rrt import rrt_connect
+
+XY = tuple[float, float]
+Mobility = Literal["ground", "aerial"]
+
+
+def map_fingerprint(free_space: FreeSpace) -> str:
+    """Names a map by its content (kind and every field), for the process-wide cache."""
+    dump = getattr(free_space, "model_dump_json", None)
+    text = dump() if callable(dump) else repr(free_space)
+    return hashlib.sha256(f"{type(free_space).__qualname__}:{text}".encode()).hexdigest()
+
+
+@dataclass
+class _GroundPlanner:
+    """Everything the ground answers of one map and seed need, built on first use."""
+
+    free_space: FreeSpace
+    seed: int
+    options: ItagsOptions
+    answers: dict[tuple[XY, XY], MotionPlan | None] = field(default_factory=dict)
+    _space: SpaceInformation | None = None
+    _roadmap: Roadmap | None = None
+    _components: FreeSpaceComponents | None = None
+
+    def answer(self, a: XY, b: XY) -> MotionPlan | None:
+        """For a < b: the path from a to b, or None."""
+        fs = self.free_space
+        if a == b or fs.segment_free(a, b):
+            return MotionPlan.straight(a, b)
+        if self._space is None:
+            self._space = SpaceInformation(fs)
+        if self._roadmap is None:
+            self._roadmap = Roadmap(
+                self._space, fs, self.options.roadmap_milestones,
+                derive_seed(self.seed, *fs.bounds),
+            )
+        route = self._roadmap.route(a, b)
+        if route is not None:
+            return MotionPlan.through(tighten(route, fs.segment_free))
+        if self._components is None:
+            self._components = FreeSpaceComponents(
+                fs.bounds, fs.is_free, fs.segment_free, self.options.raster_cells
+            )
+        if self._components.separated(a, b):
+            return None
+        points = rrt_connect(
+            self._space, fs, a, b, self.seed,
+            self.options.motion_time_limit, self.options.motion_restarts,
+        )
+        return None if points is None else MotionPlan.through(tighten(points, fs.segment_free))
+
+
+_GROUND: dict[tuple[str, int, ItagsOptions], _GroundPlanner] = {}
+
+
+def _motion_options(options: ItagsOptions) -> ItagsOptions:
+    """The options that shape paths, alone (so other options share the cache)."""
+    keep = {"roadmap_milestones", "raster_cells", "motion_time_limit", "motion_restarts"}
+    return ItagsOptions(**{k: v for k, v in options.model_dump().items() if k in keep})
+
+
+class MotionPlanner:
+    """dist and paths on one map for one seed; counts the queries it was asked."""
+
+    def __init__(self, free_space: FreeSpace, seed: int, options: ItagsOptions) -> None:
+        opts = _motion_options(options)
+        key = (map_fingerprint(free_space), seed, opts)
+        if key not in _GROUND:
+            _GROUND[key] = _GroundPlanner(free_space, seed, opts)
+        self._ground = _GROUND[key]
+        self.queries = 0
+        self.cache_hits = 0
+
+    def plan(self, mobility: Mobility, a: XY, b: XY) -> MotionPlan | None:
+        """A path from a to b for robots of this mobility, or None when b is unreachable."""
+        self.queries += 1
+        if mobility == "aerial":
+            return MotionPlan.straight(a, b)
+        lo, hi = (a, b) if a <= b else (b, a)
+        answers = self._ground.answers
+        if (lo, hi) in answers:
+            self.cache_hits += 1
+        else:
+            answers[(lo, hi)] = self._ground.answer(lo, hi)
+        plan = answers[(lo, hi)]
+        if plan is None or (lo, hi) == (a, b):
+            return plan
+        return plan.reversed()

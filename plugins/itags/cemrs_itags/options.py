@@ -1,0 +1,55 @@
+"""The planner's options, settable from the command line as ``--planner-opt key=value``."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class ItagsOptions(BaseModel):
+    """Every knob of ITAGS. Values given as strings (from the CLI) are converted."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    w_apr: float = Field(0.5, ge=0, description="weight of APR (trait shortfall) in TETAQ")
+    w_nsq: float = Field(0.5, ge=0, description="weight of NSQ (schedule quality) in TETAQ")
+    node_budget: int = Field(
+        20000, gt=0, description="most search nodes to expand before giving up the search"
+    )
+    time_limit: float = Field(
+        60.0, gt=0, description="wall-clock seconds for the allocation search"
+    )
+    scheduler_time_limit: float = Field(
+        5.0,
+        gt=0,
+        description=(
+            "effort bound of the exact CP-SAT scheduler, in CP-SAT deterministic seconds "
+            "(machine independent, so the same input always gives the same schedule)"
+        ),
+    )
+    scheduler_resolution: float = Field(
+        0.001, gt=0, description="seconds per integer time unit inside the CP-SAT model"
+    )
+    motion_time_limit: float = Field(
+        2.0, gt=0, description="wall-clock seconds OMPL may take to find one path"
+    )
+    motion_restarts: int = Field(
+        3,
+        ge=1,
+        description="independently seeded OMPL runs per blocked query; the shortest path wins",
+    )
+    raster_cells: int = Field(
+        20000,
+        ge=100,
+        description=(
+            "cells of the free-space raster used to detect unreachable points before "
+            "calling OMPL (passages narrower than one cell count as closed)"
+        ),
+    )
+    roadmap_milestones: int = Field(
+        300,
+        ge=10,
+        description=(
+            "milestones of the PRM* roadmap grown once per map (a count, not a time, so "
+            "the roadmap is the same on every machine)"
+        ),
+    )

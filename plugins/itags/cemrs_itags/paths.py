@@ -1,0 +1,92 @@
+"""Motion plans as polylines, and a deterministic way to pull a free polyline tight."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+XY = tuple[float, float]
+SegmentFree = Callable[[XY, XY], bool]
+
+
+@dataclass(frozen=True)
+class MotionPlan:
+    """A polyline from its first point to its last, and its length in metres."""
+
+    path: tuple[XY, ...]
+    length: float
+
+    @classmethod
+    def straight(cls, a: XY, b: XY) -> MotionPlan:
+        return cls((a, b), math.dist(a, b))
+
+    @classmethod
+    def through(cls, points: Sequence[XY]) -> MotionPlan:
+        return cls(tuple(points), polyline_length(points))
+
+    def reversed(self) -> MotionPlan:
+        return MotionPlan(tuple(reversed(self.path)), self.length)
+
+
+def polyline_length(points: Sequence[XY]) -> float:
+    return sum(math.dist(points[i], points[i + 1]) for i in range(len(points) - 1))
+
+
+def all_free(points: Sequence[XY], segment_free: SegmentFree) -> bool:
+    return all(segment_free(points[i], points[i + 1]) for i in range(len(points) - 1))
+
+
+def tighten(points: Sequence[XY], segment_free: SegmentFree, rounds: int = 3, steps: int = 8) -> list[XY]:
+    """Shorten a free polyline, keeping its ends and every segment free.
+
+    Greedy shortcuts (from each vertex to the farthest one in sight), then rounds of
+    pulling each inner vertex towards the chord of its neighbours (bisection on how far it
+    may move), each followed by shortcuts. Only ``segment_free`` is consulted, so the
+    result is free wherever the input was.
+    """
+    pts = shortcut(points, segment_free)
+    for _ in range(rounds):
+        moved = False
+        for i in range(1, len(pts) - 1):
+            u, v, w = pts[i - 1], pts[i], pts[i + 1]
+            target = _closest_on_segment(v, u, w)
+            lo, hi = 0.0, 1.0
+            for _ in range(steps):
+                mid = (lo + hi) / 2
+                p = _lerp(v, target, mid)
+                if segment_free(u, p) and segment_free(p, w):
+                    lo = mid
+                else:
+                    hi = mid
+            if lo > 0:
+                pts[i] = _lerp(v, target, lo)
+                moved = True
+        pts = shortcut(pts, segment_free)
+        if not moved:
+            break
+    return pts
+
+
+def shortcut(points: Sequence[XY], segment_free: SegmentFree) -> list[XY]:
+    """From each kept vertex, jump to the farthest later vertex in straight sight."""
+    out = [points[0]]
+    i = 0
+    while i < len(points) - 1:
+        j = len(points) - 1
+        while j > i + 1 and not segment_free(points[i], points[j]):
+            j -= 1
+        out.append(points[j])
+        i = j
+    return out
+
+
+def _lerp(a: XY, b: XY, t: float) -> XY:
+    return (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+
+
+def _closest_on_segment(p: XY, a: XY, b: XY) -> XY:
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    den = dx * dx + dy * dy
+    t = 0.0 if den == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / den))
+    return (a[0] + t * dx, a[1] + t * dy)

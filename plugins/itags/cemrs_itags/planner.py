@@ -1,0 +1,103 @@
+"""``ItagsPlanner``: the system solution S of a domain, and S' of a given allocation."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from typing import Any
+
+from cemrs_core import Allocation, Domain, Solution
+from cemrs_itags.build import feasible_solution, infeasible_solution
+from cemrs_itags.feasibility import (
+    coverage_reasons,
+    motion_reasons,
+    precedence_reasons,
+    team_reasons,
+    transfer_reasons,
+)
+from cemrs_itags.motion import MotionPlanner
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.scheduler import schedule
+from cemrs_itags.search import AllocationSearch
+from cemrs_itags.tables import Tables, build_tables
+
+
+class ItagsPlanner:
+    """ITAGS: greedy best-first allocation search, CP-SAT schedules, OMPL motion plans.
+
+    ``seed`` seeds OMPL (and CP-SAT); the same domain, options and seed always give the
+    same solution.
+    """
+
+    def __init__(self, options: ItagsOptions | None = None, seed: int = 0) -> None:
+        self.options = options if options is not None else ItagsOptions()
+        self.seed = seed
+
+    def plan(self, domain: Domain) -> Solution:
+        """S for D: the allocation ITAGS finds, its exact schedule and its motion plans."""
+        clock = time.perf_counter()
+        tables, stats = self._tables(domain)
+        empty: list[tuple[int, ...]] = [() for _ in domain.tasks]
+        reasons = team_reasons(tables)
+        if reasons:
+            return infeasible_solution(tables, empty, reasons, self._done(stats, clock))
+        result = AllocationSearch(tables, self.options).run()
+        stats.update(nodes_expanded=result.nodes_expanded, nodes_generated=result.nodes_generated,
+                     scheduler_calls=result.scheduler_calls)
+        if result.limit is not None:
+            stats["search_limit"] = result.limit
+        if result.coalitions is None:
+            reasons = transfer_reasons(tables, [range(tables.n_robots)] * tables.n_tasks)
+            return infeasible_solution(tables, empty, reasons, self._done(stats, clock))
+        return self._scheduled(tables, result.coalitions, tables.precedence, stats, clock)
+
+    def complete(
+        self,
+        domain: Domain,
+        allocation: Allocation,
+        orders: Sequence[tuple[str, str]] | None = None,
+    ) -> Solution:
+        """S' for A' exactly as given (plus ``orders``: (first, second) pairs), or why not."""
+        clock = time.perf_counter()
+        tables, stats = self._tables(domain)
+        stats.update(nodes_expanded=0, scheduler_calls=0)
+        coalitions = [tuple(domain.robot_index[r] for r in allocation.coalition(t.name))
+                      for t in domain.tasks]
+        asked = list(orders or [])
+        reasons = [*coverage_reasons(domain, allocation), *precedence_reasons(domain, asked),
+                   *motion_reasons(tables, coalitions)]
+        if reasons:
+            return infeasible_solution(tables, coalitions, reasons, self._done(stats, clock))
+        precedence = sorted({*tables.precedence,
+                             *((domain.task_index[a], domain.task_index[b]) for a, b in asked)})
+        return self._scheduled(tables, coalitions, precedence, stats, clock)
+
+    # --- shared steps ---------------------------------------------------------------
+    def _tables(self, domain: Domain) -> tuple[Tables, dict[str, Any]]:
+        motion = MotionPlanner(domain.map, self.seed, self.options)
+        tables = build_tables(domain, motion)
+        return tables, {"motion_queries": motion.queries, "motion_cache_hits": motion.cache_hits}
+
+    def _scheduled(
+        self,
+        tables: Tables,
+        coalitions: Sequence[Sequence[int]],
+        precedence: Sequence[tuple[int, int]],
+        stats: dict[str, Any],
+        clock: float,
+    ) -> Solution:
+        exact = schedule(tables, coalitions, precedence, self.options, self.seed)
+        stats["scheduler_calls"] = stats.get("scheduler_calls", 0) + 1
+        stats["schedule_optimal"] = exact.optimal
+        if not exact.optimal:
+            stats["schedule_gap"] = exact.gap
+        if exact.schedule is None or not math.isfinite(exact.schedule.makespan):
+            reasons = transfer_reasons(tables, coalitions)
+            return infeasible_solution(tables, coalitions, reasons, self._done(stats, clock))
+        return feasible_solution(tables, coalitions, exact.schedule, self._done(stats, clock))
+
+    @staticmethod
+    def _done(stats: dict[str, Any], clock: float) -> dict[str, Any]:
+        stats["plan_seconds"] = time.perf_counter() - clock
+        return stats

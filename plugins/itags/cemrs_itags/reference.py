@@ -1,0 +1,61 @@
+"""The optimum over all allocations, by one CP-SAT model: the yardstick of the benchmarks.
+
+The schedule model of ``cpmodel`` with every coalition free (a Boolean per robot and
+task), plus coverage: every task gets at least one robot and, per trait, at least what
+it requires. Small problems are solved to proven optimality; the result also says
+when the effort bound stopped the solver first (then ``bound`` is its proven lower
+bound on the optimum).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ortools.sat.python import cp_model
+
+from cemrs_itags.cpmodel import TRAIT_SCALE, Membership, build_model, routes_of, solver_for
+from cemrs_itags.heuristics import lambda_worst
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.tables import Tables
+from cemrs_itags.timing import Schedule, forward_pass
+
+
+@dataclass(frozen=True)
+class Reference:
+    coalitions: list[tuple[int, ...]] | None
+    schedule: Schedule | None
+    optimal: bool
+    bound: float  # seconds: no allocation has a smaller makespan
+
+
+def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float, seed: int = 0) -> Reference:
+    """The makespan-optimal allocation and schedule (or the best found and a bound)."""
+    model = cp_model.CpModel()
+    member: list[list[Membership]] = [
+        [model.NewBoolVar(f"x{m},{n}") if tables.can_work(n, m) else False
+         for n in range(tables.n_robots)]
+        for m in range(tables.n_tasks)
+    ]
+    sm = build_model(tables, member, tables.precedence, options.scheduler_resolution,
+                     lambda_worst(tables), model)
+    q, y = tables.domain.Q, tables.domain.Y
+    for m, row in enumerate(member):
+        model.AddBoolOr([x for x in row if not isinstance(x, bool)])  # a robot at least
+        for u in range(len(tables.domain.traits)):
+            need = int(math.ceil(y[m, u] * TRAIT_SCALE - 1e-6))
+            if need <= 0:
+                continue
+            terms = [int(round(q[n, u] * TRAIT_SCALE)) * x for n, x in enumerate(row)
+                     if not isinstance(x, bool) and q[n, u] > 0]
+            model.Add(sum(terms) >= need)
+    solver = solver_for(deterministic_seconds, seed)
+    status = solver.Solve(model)
+    bound = solver.BestObjectiveBound() * options.scheduler_resolution
+    if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+        return Reference(None, None, False, bound)
+    coalitions = [tuple(n for n, x in enumerate(row)
+                        if not isinstance(x, bool) and solver.BooleanValue(x))
+                  for row in member]
+    sched = forward_pass(tables, coalitions, routes_of(sm, solver), tables.precedence)
+    return Reference(coalitions, sched, status == cp_model.OPTIMAL, bound)

@@ -1,0 +1,67 @@
+"""The exact scheduler: the makespan-optimal orders for a fixed allocation, by CP-SAT.
+
+The list schedule hints the solver; CP-SAT decides every robot's order with one worker,
+a fixed seed and a deterministic effort bound (``scheduler_time_limit`` deterministic
+seconds), so the same input always gives the same schedule. The chosen orders are then
+timed exactly by ``timing.forward_pass``. When the bound stops the solver before it
+proves optimality, ``gap`` is the relative distance to its best lower bound. The system
+solution S and every foil solution S' go through this same function.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ortools.sat.python import cp_model
+
+from cemrs_itags.cpmodel import build_model, routes_of, solver_for
+from cemrs_itags.fastsched import Precedence, list_schedule
+from cemrs_itags.heuristics import lambda_worst
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.tables import Tables
+from cemrs_itags.timing import Schedule, forward_pass
+
+
+@dataclass(frozen=True)
+class ExactSchedule:
+    schedule: Schedule | None  # None: no valid schedule exists
+    optimal: bool
+    gap: float  # relative gap to the proven lower bound (0 when optimal)
+
+
+def schedule(
+    tables: Tables,
+    coalitions: Sequence[Sequence[int]],
+    precedence: Sequence[tuple[int, int]],
+    options: ItagsOptions,
+    seed: int,
+) -> ExactSchedule:
+    """The best schedule of ``coalitions`` (each non-empty) under ``precedence``."""
+    durations = [tables.task_time(m, c) for m, c in enumerate(coalitions)]
+    hint = list_schedule(tables, coalitions, durations, Precedence.of(tables.n_tasks, precedence))
+    hinted = None if hint is None else forward_pass(tables, coalitions, hint[1], precedence)
+    members = {(m, n) for m, c in enumerate(coalitions) for n in c}
+    member = [[(m, n) in members for n in range(tables.n_robots)] for m in range(tables.n_tasks)]
+    sm = build_model(tables, member, precedence, options.scheduler_resolution, lambda_worst(tables))
+    if hinted is not None:
+        for m, s in enumerate(hinted.start):
+            sm.model.AddHint(sm.start[m], sm.units(s))
+        for n, arcs in enumerate(sm.arcs):
+            used = set(zip([-1, *hinted.routes[n]], [*hinted.routes[n], -1], strict=True))
+            for arc, lit in arcs.items():
+                sm.model.AddHint(lit, arc in used)
+    solver = solver_for(options.scheduler_time_limit, seed)
+    status = solver.Solve(sm.model)
+    if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+        if status == cp_model.INFEASIBLE or hinted is None:
+            return ExactSchedule(None, status == cp_model.INFEASIBLE, 0.0)
+        return ExactSchedule(hinted, False, 1.0)
+    exact = forward_pass(tables, coalitions, routes_of(sm, solver), precedence)
+    best = exact
+    if best is None or (hinted is not None and hinted.makespan < best.makespan):
+        best = hinted
+    optimal = status == cp_model.OPTIMAL
+    objective = solver.ObjectiveValue()
+    gap = 0.0 if optimal or objective <= 0 else (objective - solver.BestObjectiveBound()) / objective
+    return ExactSchedule(best, optimal, max(0.0, gap))
