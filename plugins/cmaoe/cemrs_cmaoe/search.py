@@ -28,7 +28,7 @@ skips candidates, and ends the search when P itself puts r on t).
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from itertools import product
 
@@ -108,36 +108,58 @@ class _Search:
             raise TypeError(f"complete() returned {type(solution).__name__}, not a Solution")
         return solution
 
-    def _motion_pair(self, matrix: np.ndarray, reason: NoMotionPlan) -> Pair | None:
+    def _motion_pair(self, matrix: np.ndarray, reason: NoMotionPlan) -> tuple[Pair | None, bool]:
+        """The (task, robot) a motion failure names, and whether it is a per-pair failure
+        (start -> origin, or origin -> destination) rather than a leg between two tasks."""
         d = self.domain
         if reason.robot not in d.robot_index:
-            return None
+            return None, False
         n = d.robot_index[reason.robot]
+        frm, to = tuple(reason.from_), tuple(reason.to)
         if reason.task is not None and reason.task in d.task_index:
-            return (d.task_index[reason.task], n)
-        for m, task in enumerate(d.tasks):  # the task whose origin the robot could not reach
-            if matrix[m, n] and tuple(task.origin) == tuple(reason.to):
-                return (m, n)
-        return None
+            tasks = [d.task_index[reason.task]]
+        else:  # the task the failing leg leads to
+            tasks = [m for m, t in enumerate(d.tasks)
+                     if matrix[m, n] and to in (tuple(t.origin), tuple(t.end))]
+        if not tasks:
+            return None, False
+        m, task = tasks[0], d.tasks[tasks[0]]
+        per_pair = ((frm == tuple(d.robots[n].start) and to == tuple(task.origin))
+                    or (frm == tuple(task.origin) and to == tuple(task.end)))
+        return (m, n), per_pair
 
     def learn(self, additions: Sequence[Pair], matrix: np.ndarray, solution: Solution) -> str | None:
         """Ban the added pairs that have no motion plan; say so when P's own pair has none."""
+        if not solution.infeasibility:
+            self._caveat("the planner found no schedule for a covered candidate without giving "
+                         "a reason (a scheduler limit): that candidate counts as infeasible")
         for reason in solution.infeasibility:
             if not isinstance(reason, NoMotionPlan):
                 continue
-            pair = self._motion_pair(matrix, reason)
+            pair, per_pair = self._motion_pair(matrix, reason)
             if pair is None:
                 continue
             task, robot = self.domain.tasks[pair[0]].name, self.domain.robots[pair[1]].name
-            if pair in additions:
+            if not per_pair:
+                self._caveat(f"the planner found no path for {robot} between two of its tasks "
+                             f"(to {task}): the per-pair motion model of the proof does not hold")
+            elif pair in additions:
                 self.banned.add(pair)
             elif self.fixed[pair] and self.a0[pair]:
                 return f"{robot} has no motion plan to {task}, and P assigns {robot} to {task}"
             elif self.a[pair]:
-                self.caveats.append(
-                    f"the planner found no motion plan for {robot} to {task}, which S itself "
-                    "uses: the per-pair motion model of the proof does not hold here")
+                self._caveat(f"the planner found no motion plan for {robot} to {task}, which S "
+                             "itself uses: the per-pair motion model of the proof does not hold")
         return None
+
+    def _check_optimal(self, solutions: Iterable[Solution]) -> None:
+        if any(s.stats.get("schedule_optimal", True) is False for s in solutions):
+            self._caveat("the scheduler did not prove every compared makespan optimal (its effort "
+                         "bound stopped it): the makespan tie-break is over the schedules found")
+
+    def _caveat(self, text: str) -> None:
+        if text not in self.caveats:
+            self.caveats.append(text)
 
     # --- results ------------------------------------------------------------------
     def _result(self, solution: Solution | None, matrix: np.ndarray | None, *, exact: bool,
@@ -188,6 +210,7 @@ class _Search:
             path = " -> ".join([*cycle, cycle[0]])
             return self._none(f"the orders asked for close the cycle {path} with the task network")
         if self.direct.feasible:
+            self._check_optimal([self.direct])
             return self._result(self.direct, self.a0, exact=True, distance_proven=True)
         stop = self.learn((), self.a0, self.direct)
         if stop is not None:
@@ -248,6 +271,7 @@ class _Search:
                     if stop is not None:
                         return self._none(stop)
             if found:
+                self._check_optimal(entry[2] for entry in found)
                 best = min(found, key=_key)
                 return self._result(best[2], self._with(best[1]), exact=True, distance_proven=True)
         return self._none("every repair of the direct application (each combination of robots "
