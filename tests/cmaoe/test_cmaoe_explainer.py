@@ -1,0 +1,128 @@
+"""CMAoE through the pipeline: the Explanation, and its table against the two solutions."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from cemrs_cmaoe.explainer import CmaoeExplainer
+from cemrs_cmaoe.options import CmaoeOptions
+from cemrs_core import pipeline
+from cemrs_core.errors import CemrsError
+from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.loader import load_scenario
+from cemrs_core.solution import Solution
+
+
+@pytest.fixture(scope="module")
+def sar1(planner):
+    domain = load_scenario("sar-1")
+    return domain, planner.plan(domain)
+
+
+def explain(sar1, context, questions, options=None):
+    domain, system = sar1
+    return pipeline.explain(domain, system, questions, CmaoeExplainer(options), "cmaoe", context)
+
+
+def test_repair_explanation(sar1, context):
+    domain, system = sar1
+    e = explain(sar1, context, [Why(robot="dumptruck1", task="D3")])
+    assert e.explainer == "cmaoe" and e.feasible and e.infeasibility == []
+    foil = e.foil_solution
+    assert foil is not None and "dumptruck1" not in foil.allocation["D3"]
+    assert e.details["distance"] == 4 and e.details["proven_minimal"]
+    assert [c["by"] for c in e.details["changes"]] == ["property", "repair", "repair", "repair"]
+    assert e.details["direct"]["feasible"] is False
+    assert e.stats["search"] == "exact" and e.stats["candidates_scheduled"] == 2
+    makespan = e.factors[0]
+    assert makespan.kind == "makespan" and makespan.foil == foil.makespan and makespan.system == system.makespan
+
+
+def parse_table(text: str) -> tuple[str, list[dict[str, tuple[list[str], str]]], list[str]]:
+    lines = text.splitlines()
+    robots = lines[1].split()[1:]
+    cells = []
+    for line in lines[2:4]:
+        parts = re.split(r" {2,}", line)[1:]
+        cells.append(parts)
+    columns = []
+    for i in range(len(robots)):
+        col = {}
+        for row, cell in zip(("decrease", "increase"), (cells[0][i], cells[1][i]), strict=True):
+            m = re.fullmatch(r"(.+) \((\d+\.\d\d) min\.\)", cell)
+            col[row] = ([t.strip() for t in m.group(1).split(",")], m.group(2)) if m else ([], "-")
+        columns.append(col)
+    return lines[0], columns, robots
+
+
+@pytest.mark.parametrize("questions", [
+    [Why(robot="dumptruck1", task="D3")],
+    [Instead(task="D1", replaced="firetruck1", by="dumptruck1")],
+    [Why(robot="firetruck1", task="D1"), WhyNot(robot="dumptruck1", task="H2")],
+])
+def test_table_numbers_are_the_differences_of_the_two_solutions(sar1, context, questions):
+    domain, system = sar1
+    e = explain(sar1, context, questions)
+    foil: Solution | None = e.foil_solution
+    assert foil is not None and foil.makespan is not None and system.makespan is not None
+    diff = foil.makespan - system.makespan
+    head, columns, robots = parse_table(e.text)
+    word = "longer" if diff > 0 else "shorter"
+    assert head == f"User's solution is {abs(diff) / 60:.2f} min. {word} described by the table:"
+    delta = {t: foil.task_time(t) - system.task_time(t) for t in foil.tasks}
+    expected_robots = [r.name for r in domain.robots
+                       if any(abs(delta[t]) > 1e-6 for t in foil.allocation if r.name in foil.allocation[t])]
+    assert robots == expected_robots
+    for robot, col in zip(robots, columns, strict=True):
+        mine = [t.name for t in domain.tasks if robot in foil.allocation[t.name]]
+        down = [t for t in mine if delta[t] < -1e-6]
+        up = [t for t in mine if delta[t] > 1e-6]
+        assert col["decrease"][0] == down and col["increase"][0] == up
+        if down:
+            assert col["decrease"][1] == f"{-sum(delta[t] for t in down) / 60:.2f}"
+        if up:
+            assert col["increase"][1] == f"{sum(delta[t] for t in up) / 60:.2f}"
+
+
+def test_nothing_of_the_domain_is_revealed(sar1, context):
+    e = explain(sar1, context, [Instead(task="D1", replaced="firetruck1", by="dumptruck1")])
+    assert "m/s" not in e.text and "[" not in e.text and "capacity" not in e.text
+
+
+def test_cannot_run(sar1, context):
+    e = explain(sar1, context, [Why(robot="ambulance1", task="H1")])
+    assert e.text == "Error in foil. Cannot Run"
+    assert e.foil_solution is None and not e.feasible and e.factors == []
+    assert e.details["distance"] is None and e.details["table"] is None
+    assert any(r.kind in ("trait_deficit", "empty_coalition") and r.task == "H1" for r in e.infeasibility)
+    assert "stretcher" in e.details["no_solution_reason"]
+    order = explain(sar1, context, [Order(first="H2", second="C1")])
+    assert order.text == "Error in foil. Cannot Run"
+
+
+def test_bounded_search_says_so(sar1, context):
+    e = explain(sar1, context, [Why(robot="dumptruck1", task="D3")], CmaoeOptions(max_schedules=1))
+    assert e.text.splitlines() == [
+        "Error in foil. Cannot Run",
+        "(no feasible solution satisfying the foil was found before the search stopped: "
+        "max_schedules=1 reached)",
+    ]
+    assert e.stats["search"] == "bounded" and e.details["proven_minimal"] is False
+
+
+def test_notes_and_nothing_new(sar1, context):
+    domain, system = sar1
+    e = explain(sar1, context, [Why(robot="ambulance1", task="D3")])  # not on D3 in S
+    assert e.notes == ["ambulance1 is not assigned to D3"]
+    assert e.details["distance"] == 0 and e.foil_solution is not None
+    assert e.foil_solution.allocation == system.allocation
+    assert e.text == "User's solution takes as long as the system's; no task takes a different time."
+
+
+def test_infeasible_system_is_an_error(sar1, context):
+    domain, _ = sar1
+    bad = Solution(feasible=False, makespan=None, allocation={})
+    with pytest.raises(CemrsError, match="infeasible"):
+        CmaoeExplainer().explain(domain, bad, [Why(robot="ambulance1", task="H1")], context)
