@@ -35,6 +35,12 @@ def renderer():
     return Plugins.load().renderer("en")
 
 
+def render(renderer, table, bound=None):
+    """The text of the en pack with the values the explainer passes."""
+    return renderer.render("cmaoe_explanation", table=table, bound=bound, distance=None,
+                           proven_minimal=True, foil=[], questions=[], notes=[])
+
+
 def test_columns_list_each_robots_tasks_in_the_foil_solution():
     table = objective_table(DOMAIN, SYSTEM, FOIL)
     assert [c.robot for c in table.columns] == ["dumptruck1", "ambulance1"]
@@ -48,8 +54,7 @@ def test_columns_list_each_robots_tasks_in_the_foil_solution():
 
 
 def test_text_is_table_iii(renderer):
-    text = renderer.render("cmaoe_explanation", table=objective_table(DOMAIN, SYSTEM, FOIL),
-                           bound=None, distance=2, questions=[])
+    text = render(renderer, objective_table(DOMAIN, SYSTEM, FOIL))
     assert text == (
         "User's solution is 16.71 min. longer described by the table:\n"
         "Robot       dumptruck1             ambulance1\n"
@@ -60,7 +65,7 @@ def test_text_is_table_iii(renderer):
 
 def test_shorter_and_unchanged(renderer):
     back = objective_table(DOMAIN, FOIL, SYSTEM)
-    text = renderer.render("cmaoe_explanation", table=back, bound=None, distance=2, questions=[])
+    text = render(renderer, back)
     assert text.splitlines()[0] == "User's solution is 16.71 min. shorter described by the table:"
     # reversed: the ambulance works D1 again (1173 s shorter) and H1 is shorter; the
     # dumptruck no longer works D1, so D1 is not in its column
@@ -71,7 +76,7 @@ def test_shorter_and_unchanged(renderer):
     ]
     same = objective_table(DOMAIN, SYSTEM, SYSTEM)
     assert same.columns == ()
-    assert renderer.render("cmaoe_explanation", table=same, bound=None, distance=0, questions=[]) == (
+    assert render(renderer, same) == (
         "User's solution takes as long as the system's; no task takes a different time.")
 
 
@@ -85,5 +90,4 @@ def test_factors_are_the_objective_differences():
 
 
 def test_cannot_run(renderer):
-    assert renderer.render("cmaoe_explanation", table=None, bound=None, distance=None,
-                           questions=[]) == "Error in foil. Cannot Run"
+    assert render(renderer, None) == "Error in foil. Cannot Run"

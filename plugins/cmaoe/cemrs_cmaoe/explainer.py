@@ -21,7 +21,7 @@ from cemrs_core.protocols import ExplainContext, Question
 from cemrs_core.solution import Solution
 
 TEMPLATE = "cmaoe_explanation"
-TEMPLATES = (TEMPLATE, "cmaoe_table", "cmaoe_cannot_run")
+TEMPLATES = (TEMPLATE,)  # the entry template; how a pack splits it into parts is its own affair
 
 
 class CmaoeExplainer:
@@ -40,7 +40,8 @@ class CmaoeExplainer:
         table = objective_table(domain, system, foil) if foil is not None else None
         text = context.renderer.render(
             TEMPLATE, table=table, bound=found.bound, distance=found.distance,
-            questions=[q.question() for q in foils],
+            proven_minimal=found.exact, foil=list(foils), questions=[q.question() for q in foils],
+            notes=list(application.already),
         )
         return Explanation(
             explainer="cmaoe",
