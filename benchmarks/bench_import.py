@@ -3,9 +3,9 @@
 For each problem: `cemrs --format json plan FILE`, then one foil explained with
 `cemrs --format json explain FILE --foil ...`. The foil is derived from the plan: the first
 task (in file order) and the first robot not in its coalition ("r -> t": why is r not
-assigned to t). The table reports plan_seconds and explain_seconds from the JSON stats
-(both held to the target),
-and the wall time of each process (which includes start-up and reading the map).
+assigned to t). The table reports plan_seconds and explain_seconds from the JSON stats (both
+held to the target), and the wall time of each process (start-up and reading the map too).
+A problem that fails is a FAILED row, and the script exits with status 1 after the table.
 Targets (the planner issue): 4x7 <= 0.3 s, 10x20 <= 10 s.
 
 Usage: python benchmarks/bench_import.py [--peers DIR] [--cemrs PATH]
