@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import copy
 import json
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 from PIL import Image
 
 PEERS = Path(__file__).resolve().parents[3] / "shared" / "peers"
@@ -72,3 +74,15 @@ def write_problem(folder: Path, data: dict[str, Any], name: str = "problem.json"
     path = folder / name
     path.write_text(json.dumps(data, indent=1))
     return path
+
+
+def fresh_problem() -> dict[str, Any]:
+    """A copy of the small problem, free to edit."""
+    return copy.deepcopy(PROBLEM)
+
+
+def peers_or_skip() -> Path:
+    """The peers' folder, or skip the test saying why."""
+    if not (PEERS / "itags-survivor-6r20t.json").is_file():
+        pytest.skip(f"the peers' ITAGS problem files are not here ({PEERS}); they are never copied into the repository")
+    return PEERS

@@ -11,7 +11,7 @@ from typing import Any
 
 import pytest
 import yaml
-from import_problems import write_problem
+from import_problems import fresh_problem, peers_or_skip, write_problem
 
 from cemrs_core.loader import load_scenario
 from cemrs_itags.importer import import_itags
@@ -20,8 +20,8 @@ Cli = Callable[..., subprocess.CompletedProcess[str]]
 SURVIVOR_TRAITS = "aerial,speed,payload,water,construction"
 
 
-def test_import_writes_a_scenario_that_loads_back_the_same(tmp_path: Path, problem: dict[str, Any],
-                                                            cli: Cli) -> None:
+def test_import_writes_a_scenario_that_loads_back_the_same(tmp_path: Path, cli: Cli) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     out = tmp_path / "out" / "scenario.yaml"
     out.parent.mkdir()
@@ -34,7 +34,8 @@ def test_import_writes_a_scenario_that_loads_back_the_same(tmp_path: Path, probl
     assert load_scenario(out) == import_itags(path, traits=["aerial", "speed", "payload"]).domain
 
 
-def test_import_to_stdout(tmp_path: Path, problem: dict[str, Any], cli: Cli) -> None:
+def test_import_to_stdout(tmp_path: Path, cli: Cli) -> None:
+    problem = fresh_problem()
     proc = cli("import-itags", str(write_problem(tmp_path, problem)))
     assert proc.returncode == 0, proc.stderr
     data = yaml.safe_load(proc.stdout)
@@ -42,7 +43,8 @@ def test_import_to_stdout(tmp_path: Path, problem: dict[str, Any], cli: Cli) -> 
     assert [t["name"] for t in data["tasks"]] == ["lift_1", "scan", "lift_2"]
 
 
-def test_import_errors_are_one_line_with_status_2(tmp_path: Path, problem: dict[str, Any], cli: Cli) -> None:
+def test_import_errors_are_one_line_with_status_2(tmp_path: Path, cli: Cli) -> None:
+    problem = fresh_problem()
     problem["species"][1]["mp_index"] = 4
     proc = cli("import-itags", str(write_problem(tmp_path, problem)))
     assert proc.returncode == 2
@@ -50,7 +52,8 @@ def test_import_errors_are_one_line_with_status_2(tmp_path: Path, problem: dict[
     assert "species[1] (Drone).mp_index: index 4 does not exist: motion_planners has 2 entries" in proc.stderr
 
 
-def test_plan_reads_the_problem_file_directly(tmp_path: Path, problem: dict[str, Any], cli: Cli) -> None:
+def test_plan_reads_the_problem_file_directly(tmp_path: Path, cli: Cli) -> None:
+    problem = fresh_problem()
     proc = cli("--format", "json", "plan", str(write_problem(tmp_path, problem)))
     assert proc.returncode == 0, proc.stderr
     solution = json.loads(proc.stdout)["solution"]
@@ -79,7 +82,8 @@ def _plan_and_explain(cli: Cli, path: Path, *extra: str) -> tuple[dict[str, Any]
     return plan, explained
 
 
-def test_survivor_6r20t_plans_and_explains(peers: Path, cli: Cli) -> None:
+def test_survivor_6r20t_plans_and_explains(cli: Cli) -> None:
+    peers = peers_or_skip()
     plan, explained = _plan_and_explain(cli, peers / "itags-survivor-6r20t.json")
     solution = plan["solution"]
     assert len(solution["robots"]) == 6 and len(solution["tasks"]) == 20
@@ -89,7 +93,8 @@ def test_survivor_6r20t_plans_and_explains(peers: Path, cli: Cli) -> None:
     assert any(f["kind"] == "makespan" for f in explained["factors"])
 
 
-def test_polypixel_10r20t_plans_and_explains(peers: Path, cli: Cli) -> None:
+def test_polypixel_10r20t_plans_and_explains(cli: Cli) -> None:
+    peers = peers_or_skip()
     plan, _ = _plan_and_explain(cli, peers / "qitags-polypixel-10r20t.json")
     solution = plan["solution"]
     assert len(solution["robots"]) == 10 and len(solution["tasks"]) == 20

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
-from import_problems import write_block_map, write_problem
+from import_problems import fresh_problem, write_block_map, write_problem
 
 from cemrs_itags.importer import accepts, import_itags
 
 
-def test_species_robots_tasks_and_precedence(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_species_robots_tasks_and_precedence(tmp_path: Path) -> None:
+    problem = fresh_problem()
     result = import_itags(write_problem(tmp_path, problem), traits=["aerial", "speed", "payload"])
     d = result.domain
     assert d.traits == ["aerial", "speed", "payload"]
@@ -29,13 +29,15 @@ def test_species_robots_tasks_and_precedence(tmp_path: Path, problem: dict[str, 
     assert "tasks[2] lift -> lift_2" in result.lines()
 
 
-def test_default_trait_names_are_by_position(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_default_trait_names_are_by_position(tmp_path: Path) -> None:
+    problem = fresh_problem()
     d = import_itags(write_problem(tmp_path, problem)).domain
     assert d.traits == ["trait0", "trait1", "trait2"]
     assert d.robot_types["Rover"].traits == {"trait1": 3, "trait2": 5}
 
 
-def test_the_pgm_map_and_an_aerial_species(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_the_pgm_map_and_an_aerial_species(tmp_path: Path) -> None:
+    problem = fresh_problem()
     d = import_itags(write_problem(tmp_path, problem)).domain
     assert d.map.kind == "grid" and d.map.bounds == (0.0, 0.0, 20.0, 10.0)
     assert d.map.occupancy is not None
@@ -44,7 +46,8 @@ def test_the_pgm_map_and_an_aerial_species(tmp_path: Path, problem: dict[str, An
     assert d.robot_types["Drone"].aerial and not d.robot_types["Rover"].aerial
 
 
-def test_without_any_map_the_space_is_free_around_the_points(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_without_any_map_the_space_is_free_around_the_points(tmp_path: Path) -> None:
+    problem = fresh_problem()
     problem["motion_planners"] = [problem["motion_planners"][1]]
     for entry in problem["species"] + problem["tasks"]:
         entry["mp_index"] = 0
@@ -55,7 +58,8 @@ def test_without_any_map_the_space_is_free_around_the_points(tmp_path: Path, pro
     assert not any(rt.aerial for rt in d.robot_types.values())  # nothing to fly over
 
 
-def test_points_in_occupied_cells_move_to_the_nearest_free_cell(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_points_in_occupied_cells_move_to_the_nearest_free_cell(tmp_path: Path) -> None:
+    problem = fresh_problem()
     result = import_itags(write_problem(tmp_path, problem))
     moved = {m.owner: (m.original, m.point) for m in result.moved}
     # lift_2 sits at (9.5, 5.5), inside the block x in [8, 13), y in [3, 8): the nearest free
@@ -66,7 +70,8 @@ def test_points_in_occupied_cells_move_to_the_nearest_free_cell(tmp_path: Path, 
     assert any("tasks.lift_2.origin moved off an occupied cell" in line for line in result.lines())
 
 
-def test_plan_task_indices_selects_the_tasks(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_plan_task_indices_selects_the_tasks(tmp_path: Path) -> None:
+    problem = fresh_problem()
     problem["plan_task_indices"] = [0, 2]
     result = import_itags(write_problem(tmp_path, problem))
     assert [t.name for t in result.domain.tasks] == ["lift_1", "lift_2"]
@@ -75,7 +80,8 @@ def test_plan_task_indices_selects_the_tasks(tmp_path: Path, problem: dict[str, 
     assert "precedence_constraints[0] [1, 2] names a task left out: dropped" in result.notes
 
 
-def test_names_that_are_not_valid_are_cleaned_and_reported(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_names_that_are_not_valid_are_cleaned_and_reported(tmp_path: Path) -> None:
+    problem = fresh_problem()
     problem["robots"][0]["name"] = "rover 0"
     problem["species"][1]["name"] = "2drone"
     problem["robots"][1]["species"] = "2drone"
@@ -85,7 +91,8 @@ def test_names_that_are_not_valid_are_cleaned_and_reported(tmp_path: Path, probl
     assert "robots[0] rover 0 -> rover_0" in result.lines()
 
 
-def test_map_found_by_name_under_a_given_folder_or_file(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_map_found_by_name_under_a_given_folder_or_file(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path / "p", problem, with_map=False)
     write_block_map(tmp_path / "elsewhere" / "nested")
     assert import_itags(path, map_path=tmp_path / "elsewhere").domain.map.kind == "grid"
@@ -93,7 +100,8 @@ def test_map_found_by_name_under_a_given_folder_or_file(tmp_path: Path, problem:
     assert import_itags(path, map_path=other).domain.map.occupancy is not None
 
 
-def test_accepts_itags_json_only(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_accepts_itags_json_only(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     assert accepts(path, path.read_bytes()[:4096])
     fmt1 = tmp_path / "s.json"
@@ -102,6 +110,7 @@ def test_accepts_itags_json_only(tmp_path: Path, problem: dict[str, Any]) -> Non
     assert not accepts(tmp_path / "maps" / "block.yaml", b"image: block.pgm")
 
 
-def test_same_file_same_domain(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_same_file_same_domain(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     assert import_itags(path).domain == import_itags(path).domain

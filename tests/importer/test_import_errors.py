@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from import_problems import write_problem
+from import_problems import fresh_problem, write_problem
 
 from cemrs_core.errors import ScenarioError
 from cemrs_itags.importer import import_itags
@@ -60,8 +60,9 @@ def _set(path: str, value: Any) -> Callable[[dict[str, Any]], None]:
         (_set("motion_planners.1.environment_parameters.is_complete", False), r"only complete graphs"),
     ],
 )
-def test_bad_fields(tmp_path: Path, problem: dict[str, Any], edit: Callable[[dict[str, Any]], None],
+def test_bad_fields(tmp_path: Path, edit: Callable[[dict[str, Any]], None],
                     message: str) -> None:
+    problem = fresh_problem()
     edit(problem)
     path = write_problem(tmp_path, problem)
     with pytest.raises(ScenarioError, match=message) as err:
@@ -69,7 +70,8 @@ def test_bad_fields(tmp_path: Path, problem: dict[str, Any], edit: Callable[[dic
     assert str(path) in str(err.value)
 
 
-def test_missing_map_file_says_where_it_looked_and_how_to_give_it(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_missing_map_file_says_where_it_looked_and_how_to_give_it(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem, with_map=False)
     with pytest.raises(ScenarioError) as err:
         import_itags(path)
@@ -78,20 +80,23 @@ def test_missing_map_file_says_where_it_looked_and_how_to_give_it(tmp_path: Path
     assert str(tmp_path / "maps" / "block.yaml") in text and "--map" in text
 
 
-def test_missing_map_option_path(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_missing_map_option_path(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     with pytest.raises(ScenarioError, match=re.escape(f"--map: {tmp_path / 'nope'}: no such file or folder")):
         import_itags(path, map_path=tmp_path / "nope")
 
 
-def test_unreadable_map_image(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_unreadable_map_image(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     (tmp_path / "maps" / "block.pgm").write_bytes(b"P5\n20 10\n255\nshort")
     with pytest.raises(ScenarioError, match=r"map: .*block\.pgm: PGM data too short"):
         import_itags(path)
 
 
-def test_trait_names_must_match_the_count(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_trait_names_must_match_the_count(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     with pytest.raises(ScenarioError, match=r"--traits: 2 names given \(a, b\) but the problem has 3 traits"):
         import_itags(path, traits=["a", "b"])
@@ -99,7 +104,8 @@ def test_trait_names_must_match_the_count(tmp_path: Path, problem: dict[str, Any
         import_itags(path, traits=["a", "b", "x y"])
 
 
-def test_points_are_not_moved_when_moving_is_off(tmp_path: Path, problem: dict[str, Any]) -> None:
+def test_points_are_not_moved_when_moving_is_off(tmp_path: Path) -> None:
+    problem = fresh_problem()
     path = write_problem(tmp_path, problem)
     with pytest.raises(ScenarioError, match=r"tasks\.lift_2\.origin: \[9\.5, 5\.5\] is not in the map's free region"):
         import_itags(path, move_points=False)

@@ -3,9 +3,8 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
+from import_problems import peers_or_skip
 
 from cemrs_core.domain import Domain
 from cemrs_core.errors import ScenarioError
@@ -21,7 +20,8 @@ def _all_points(d: Domain) -> list[tuple[float, float]]:
     return [r.start for r in d.robots] + [t.origin for t in d.tasks] + [t.end for t in d.tasks]
 
 
-def test_survivor_6r20t_on_the_iros_map(peers: Path) -> None:
+def test_survivor_6r20t_on_the_iros_map() -> None:
+    peers = peers_or_skip()
     result = import_itags(peers / "itags-survivor-6r20t.json", traits=SURVIVOR_TRAITS)
     d = result.domain
     assert (len(d.robots), len(d.tasks)) == (6, 20)
@@ -42,7 +42,8 @@ def test_survivor_6r20t_on_the_iros_map(peers: Path) -> None:
     assert max(m.distance for m in result.moved) < 10.0  # a building's size, not across the map
 
 
-def test_survivor_6r5t_leaves_out_the_task_not_planned(peers: Path) -> None:
+def test_survivor_6r5t_leaves_out_the_task_not_planned() -> None:
+    peers = peers_or_skip()
     result = import_itags(peers / "itags-survivor-6r5t.json")
     assert [t.name for t in result.domain.tasks] == ["moveSurvivor", "exstinguishFire", "clearRubble",
                                                      "repairBuilding"]
@@ -52,8 +53,9 @@ def test_survivor_6r5t_leaves_out_the_task_not_planned(peers: Path) -> None:
 
 @pytest.mark.parametrize(("name", "robots", "tasks", "precedences"),
                          [("qitags-polypixel-5r10t.json", 5, 10, 5), ("qitags-polypixel-10r20t.json", 10, 20, 15)])
-def test_polypixel_problems_are_free_space(peers: Path, name: str, robots: int, tasks: int,
+def test_polypixel_problems_are_free_space(name: str, robots: int, tasks: int,
                                            precedences: int) -> None:
+    peers = peers_or_skip()
     result = import_itags(peers / name)
     d = result.domain
     assert (len(d.robots), len(d.tasks), len(d.precedence)) == (robots, tasks, precedences)
@@ -63,7 +65,8 @@ def test_polypixel_problems_are_free_space(peers: Path, name: str, robots: int, 
     assert d.task("task0").origin == ((709.0, 802.0) if robots == 5 else (473.0, 722.0))
 
 
-def test_every_peers_file_is_accepted_and_opens_through_the_reader_hook(peers: Path) -> None:
+def test_every_peers_file_is_accepted_and_opens_through_the_reader_hook() -> None:
+    peers = peers_or_skip()
     plugins = Plugins.empty()
     plugins.register(readers, "itags_import")
     assert [r.name for r in plugins.scenario_readers()] == ["itags"]
@@ -73,7 +76,8 @@ def test_every_peers_file_is_accepted_and_opens_through_the_reader_hook(peers: P
         assert domain.name == path.stem
 
 
-def test_reader_reports_renames_into_the_options(peers: Path) -> None:
+def test_reader_reports_renames_into_the_options() -> None:
+    peers = peers_or_skip()
     options: dict[str, object] = {"traits": ",".join(SURVIVOR_TRAITS), "renames": []}
     domain = readers.read(peers / "itags-survivor-6r20t.json", options)
     assert domain.traits == SURVIVOR_TRAITS
