@@ -8,10 +8,8 @@ never silently refers to a domain that changed under it.
 from __future__ import annotations
 
 import math
-import os
 import re
 from functools import cached_property
-from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import networkx as nx
@@ -32,7 +30,7 @@ from pydantic import (
 
 from cemrs_core.errors import ScenarioError
 from cemrs_core.geometry import Point, point_in_polygon, segment_hits_polygon
-from cemrs_core.gridmap import OccupancyGrid, load_grid
+from cemrs_core.gridmap import OccupancyGrid, grid_reference, load_grid_ref
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
 
@@ -125,24 +123,9 @@ class Map(_Model):
         data.pop("bounds", None)
         data.pop("obstacles", None)
         data.pop("free", None)
-        data["grid"] = self._grid_ref((info.context or {}).get("base_dir"))
+        assert self._grid.source is not None
+        data["grid"] = grid_reference(self._grid.source, self.grid or "", (info.context or {}).get("base_dir"))
         return data
-
-    def _grid_ref(self, base_dir: str | Path | None) -> str:
-        """The grid path to write: as written when it still names the same file from
-        base_dir, else relative to base_dir; absolute without a base_dir."""
-        assert self._grid is not None and self._grid.source is not None
-        target = self._grid.source
-        if base_dir is None:
-            return str(target)
-        base = Path(base_dir).resolve()
-        written = Path(self.grid or "")
-        if (base / written).resolve() == target:  # as written (absolute stays absolute)
-            return self.grid or ""
-        try:
-            return os.path.relpath(target, base)
-        except ValueError:  # another drive (Windows)
-            return str(target)
 
     @property
     def kind(self) -> Literal["polygon", "grid", "free"]:
@@ -210,12 +193,8 @@ class Map(_Model):
 
 
 def _load_grid(ref: str, info: ValidationInfo | None) -> OccupancyGrid:
-    path = Path(ref)
-    base = (info.context or {}).get("base_dir") if info is not None else None
-    if not path.is_absolute() and base is not None:
-        path = Path(base) / path
     try:
-        return load_grid(path)
+        return load_grid_ref(ref, (info.context or {}).get("base_dir") if info is not None else None)
     except ScenarioError as exc:
         raise ValueError(f"grid {ref}: {exc}") from None
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import os
 from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
@@ -301,3 +302,26 @@ def load_grid(path: str | Path) -> OccupancyGrid:
     stamp = _stamp(p, "map file")
     image = parse_map_yaml(p)["image"]
     return _load(str(p), stamp, _stamp(image, "map image"))
+
+
+def load_grid_ref(ref: str | Path, base_dir: str | Path | None) -> OccupancyGrid:
+    """The grid a scenario names: a relative ``ref`` starts from ``base_dir`` (the
+    scenario's folder) when one is given, else from the working directory."""
+    path = Path(ref)
+    if not path.is_absolute() and base_dir is not None:
+        path = Path(base_dir) / path
+    return load_grid(path)
+
+
+def grid_reference(source: Path, written: str, base_dir: str | Path | None) -> str:
+    """The path to write for a grid read from ``source``: as ``written`` when it still names
+    that file from ``base_dir``, else relative to ``base_dir``; absolute without a base_dir."""
+    if base_dir is None:
+        return str(source)
+    base = Path(base_dir).resolve()
+    if written and (base / written).resolve() == source:  # as written (absolute stays absolute)
+        return written
+    try:
+        return os.path.relpath(source, base)
+    except ValueError:  # another drive (Windows)
+        return str(source)
