@@ -257,7 +257,7 @@ class _Converter:
         return out
 
     def _grid(self, planners: list[MotionPlannerInfo], used: list[int]) -> OccupancyGrid | None:
-        files = list(dict.fromkeys(planners[k].map_file for k in used if planners[k].map_file is not None))
+        files: list[str] = list(dict.fromkeys(m for k in used if (m := planners[k].map_file) is not None))
         if not files:
             return None
         grids = {file: grid_of(self.f, find_map(self.f, file, self.path, self.map_arg)) for file in files}
