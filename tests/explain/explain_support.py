@@ -1,0 +1,67 @@
+"""Shared by the explain tests: answer a foil with the real planner and installed plugins."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from functools import lru_cache
+
+from cemrs_core import pipeline
+from cemrs_core.domain import Domain
+from cemrs_core.explanation import Explanation, Factor
+from cemrs_core.foil import parse_foil
+from cemrs_core.loader import load_scenario
+from cemrs_core.plugins import Plugins
+from cemrs_core.protocols import Comparator, ExplainContext, Filter
+from cemrs_core.solution import Solution
+
+PLUGINS = Plugins.load()
+PLANNER = PLUGINS.planner("itags")
+SCENARIOS = [f"sar-{i}" for i in range(1, 7)]
+
+
+@lru_cache(maxsize=64)
+def _plan(domain_json: str) -> Solution:
+    return pipeline.plan(Domain.model_validate_json(domain_json), PLANNER, "itags")
+
+
+def plan(domain: Domain) -> Solution:
+    return _plan(domain.model_dump_json())
+
+
+def scenario(name: str) -> Domain:
+    return load_scenario(name)
+
+
+def context(threshold: float = 0.1, comparator: Comparator | None = None,
+            filter_: Filter | None = None) -> ExplainContext:
+    return ExplainContext(
+        planner=PLANNER, planner_name="itags",
+        comparator=comparator or PLUGINS.comparator("cemrs"),
+        filter=filter_ or PLUGINS.filter("threshold"),
+        renderer=PLUGINS.renderer("en"), threshold=threshold,
+    )
+
+
+def explain(domain: Domain, foils: Sequence[str], threshold: float = 0.1, **kw: object) -> Explanation:
+    questions = [parse_foil(f, domain) for f in foils]
+    return pipeline.explain(domain, plan(domain), questions, PLUGINS.explainer("cemrs"), "cemrs",
+                            context(threshold, **kw))  # type: ignore[arg-type]
+
+
+def factor(e: Explanation, kind: str, subject: str | None = None) -> Factor:
+    return next(f for f in e.factors if f.kind == kind and f.subject == subject)
+
+
+def pct(change: float) -> str:
+    """How the English pack prints a relative change."""
+    return f"{abs(change) * 100:.0f}%"
+
+
+def lines(text: str, pattern: str) -> list[re.Match[str]]:
+    return [m for line in text.splitlines() if (m := re.search(pattern, line))]
+
+
+def single_tasks(domain: Domain, system: Solution) -> list[tuple[str, str]]:
+    """(task, robot) where the robot alone does the task in S."""
+    return [(t.name, system.allocation[t.name][0]) for t in domain.tasks if len(system.allocation[t.name]) == 1]

@@ -1,0 +1,307 @@
+"""CE-MRS end to end with the real planner: every infeasibility kind, several questions,
+the Z boundary, idle and busy robots, better and empty foils, plugin swapping."""
+
+from __future__ import annotations
+
+import copy
+import math
+from collections.abc import Sequence
+
+import pytest
+from conftest import TINY
+from explain_support import (
+    SCENARIOS,
+    context,
+    explain,
+    factor,
+    lines,
+    pct,
+    plan,
+    scenario,
+    single_tasks,
+)
+
+from cemrs_core import pipeline
+from cemrs_core.domain import Domain
+from cemrs_core.errors import FoilError
+from cemrs_core.explanation import Factor
+from cemrs_core.foil import parse_foil
+from cemrs_core.solution import EmptyCoalition, NoMotionPlan, PrecedenceViolation, Solution, TraitDeficit
+from cemrs_explain.explainer import CemrsExplainer
+
+SAR1 = scenario("sar-1")
+
+
+def covers(domain: Domain, robot: str, task: str) -> bool:
+    q = domain.Q[domain.robot_index[robot]]
+    return bool((q + 1e-9 >= domain.Y[domain.task_index[task]]).all())
+
+
+def unordered_pair(domain: Domain, system: Solution) -> tuple[str, str]:
+    """Two tasks that overlap in S and that T does not order."""
+    for a in domain.tasks:
+        for b in domain.tasks:
+            pa, pb = system.tasks[a.name], system.tasks[b.name]
+            if a.name < b.name and pa.start < pb.finish and pb.start < pa.finish:
+                return a.name, b.name
+    raise AssertionError("no overlapping pair of tasks in S")
+
+
+# --- infeasibility ------------------------------------------------------------------
+def test_a_coalition_short_of_several_traits_names_each_with_required_and_provided() -> None:
+    e = explain(SAR1, ["D3: dumptruck1 => ambulance1"])
+    assert not e.feasible and e.foil_solution is None and e.factors == []
+    assert e.infeasibility == [
+        TraitDeficit(task="D3", trait="capacity", required=4200, provided=2500, coalition=["ambulance1"]),
+        TraitDeficit(task="D3", trait="forklift", required=1, provided=0, coalition=["ambulance1"]),
+    ]
+    assert ("    * ambulance([2500, 1, 1, 0]) cannot work D3([4200, 0, 0, 1]) (ambulance1): lacks capacity "
+            "(required 4200, provided 2500) and forklift (required 1, provided 0)") in e.text.splitlines()
+    assert "(vectors: capacity, stretcher, arm, forklift)" in e.text
+
+
+def test_a_task_left_without_robots_is_named_with_its_requirement() -> None:
+    task, robot = single_tasks(SAR1, plan(SAR1))[0]
+    e = explain(SAR1, [f"{robot} -/-> {task}"])
+    assert e.infeasibility == [EmptyCoalition(task=task)]
+    req = "[" + ", ".join(f"{v:g}" for v in SAR1.Y[SAR1.task_index[task]]) + "]"
+    assert f"    * nobody is assigned to {task}({req})" in e.text.splitlines()
+
+
+def test_an_order_against_the_task_network_names_the_pair() -> None:
+    e = explain(SAR1, ["why is C1 before H1"])
+    assert not e.feasible
+    assert e.infeasibility == [PrecedenceViolation(before="C1", after="H1")]
+    assert "H1 cannot come before C1: the task network requires C1 to finish before H1 starts" in e.text
+
+
+def test_orders_that_form_a_cycle_are_named_with_the_cycle() -> None:
+    a, b = unordered_pair(SAR1, plan(SAR1))
+    e = explain(SAR1, [f"{a} < {b}", f"{b} < {a}"])
+    assert not e.feasible
+    assert {(c.before, c.after) for c in e.infeasibility if isinstance(c, PrecedenceViolation)} == {(a, b), (b, a)}
+    assert f"{a} -> {b}" in e.text and f"{b} -> {a}" in e.text and "orders asked for" in e.text
+
+
+def pocket_domain() -> Domain:
+    """The tiny scenario with task B walled in: only the aerial drone1 can reach it."""
+    data = copy.deepcopy(TINY)
+    data["robot_types"]["drone"] = {"speed": 5, "traits": {"arm": 1}, "aerial": True}
+    data["robots"].append({"name": "drone1", "type": "drone", "start": [95, 95]})
+    data["tasks"][1]["origin"] = [85, 85]
+    data["map"]["obstacles"] += [{"rect": [78, 78, 2, 14]}, {"rect": [90, 78, 2, 14]},
+                                 {"rect": [78, 78, 14, 2]}, {"rect": [78, 90, 14, 2]}]
+    return Domain.model_validate(data)
+
+
+@pytest.mark.parametrize("foil", ["arm1 -> B", "B: drone1 => arm1"])
+def test_a_robot_that_cannot_reach_a_task_is_named_with_both_points(foil: str) -> None:
+    domain = pocket_domain()
+    assert plan(domain).allocation["B"] == ["drone1"]
+    e = explain(domain, [foil])
+    assert not e.feasible
+    motion = [c for c in e.infeasibility if isinstance(c, NoMotionPlan)]
+    assert motion and motion[0].robot == "arm1" and motion[0].to == (85.0, 85.0)
+    start = list(motion[0].from_)
+    assert f"arm1 has no motion plan from [{start[0]:g}, {start[1]:g}] to [85, 85] (B)" in e.text
+
+
+def test_every_cause_of_several_questions_is_listed() -> None:
+    e = explain(SAR1, ["D3: dumptruck1 => ambulance1", "why is C1 before H1"])
+    kinds = [c.kind for c in e.infeasibility]
+    assert kinds == ["trait_deficit", "trait_deficit", "precedence"]
+    assert "cannot work D3" in e.text and "H1 cannot come before C1" in e.text
+
+
+# --- feasible foils -----------------------------------------------------------------
+def test_several_questions_make_one_foil_allocation() -> None:
+    system = plan(SAR1)
+    e = explain(SAR1, ["dumptruck1 -> D1", "firetruck2 -> D3"])
+    assert e.feasible and e.foil_solution is not None
+    assert e.foil_solution.allocation["D1"] == sorted({*system.allocation["D1"], "dumptruck1"},
+                                                      key=SAR1.robot_index.__getitem__)
+    assert "firetruck2" in e.foil_solution.allocation["D3"]
+    assert [f.subject for f in e.factors if f.kind == "allocation"] == ["D1", "D3"]
+    assert len(lines(e.text, r"can work (D1|D3)\(")) == 2
+
+
+def test_z_boundary_a_change_just_under_and_just_over() -> None:
+    e = explain(SAR1, ["dumptruck1 -> D1"])
+    robot = next(f for f in e.factors if f.kind == "robot_makespan" and f.change and not math.isinf(f.change)
+                 and all(abs(t.change or 0) < abs(f.change) for t in e.factors if t.kind == "task_time"))
+    c = abs(robot.change or 0.0)
+    under = explain(SAR1, ["dumptruck1 -> D1"], threshold=c * (1 - 1e-6))
+    over = explain(SAR1, ["dumptruck1 -> D1"], threshold=c * (1 + 1e-6))
+    assert factor(under, "robot_makespan", robot.subject).critical
+    assert not factor(over, "robot_makespan", robot.subject).critical
+    assert lines(under.text, rf"^\s+\* {robot.subject} takes {pct(c)} ")
+    assert not lines(over.text, rf"^\s+\* {robot.subject} ")
+    # allocation factors stay critical whatever Z
+    assert all(f.critical for f in over.factors if f.kind == "allocation")
+
+
+def test_a_robot_whose_tasks_all_go_to_another_becomes_idle() -> None:
+    system = plan(SAR1)
+    robot = next(r for r in ("firetruck1", "firetruck2") if system.robots[r].route)
+    other = "firetruck2" if robot == "firetruck1" else "firetruck1"
+    e = explain(SAR1, [f"{t}: {robot} => {other}" for t in system.robots[robot].route])
+    assert e.feasible
+    idle = factor(e, "robot_makespan", robot)
+    assert idle.system > 0 and idle.foil == 0.0 and idle.change == -1.0 and idle.critical
+    assert f"    * {robot} becomes idle: {idle.system / 60:.2f} minutes -> no task" in e.text.splitlines()
+
+
+def test_a_robot_without_work_in_s_becomes_busy() -> None:
+    data = copy.deepcopy(TINY)
+    data["robots"].append({"name": "truck2", "type": "truck", "start": [95, 5]})  # far from A
+    domain = Domain.model_validate(data)
+    system = plan(domain)
+    assert system.robot_makespan("truck2") == 0.0
+    e = explain(domain, ["truck2 -> A"])
+    busy = factor(e, "robot_makespan", "truck2")
+    assert busy.system == 0.0 and busy.foil > 0 and busy.infinite and busy.critical
+    assert busy.to_json()["change"] is None and busy.to_json()["infinite"] is True
+    assert f"    * truck2 becomes busy: no task -> {busy.foil / 60:.2f} minutes" in e.text.splitlines()
+
+
+def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
+    for name in SCENARIOS:
+        domain = scenario(name)
+        system = plan(domain)
+        for t in domain.tasks:
+            for r in domain.robots:
+                q = f"{r.name} -/-> {t.name}" if r.name in system.allocation[t.name] else f"{r.name} -> {t.name}"
+                e = explain(domain, [q])
+                if e.feasible and e.details["better_than_system"]:
+                    span = factor(e, "makespan")
+                    assert span.foil < span.system
+                    assert (f"User's solution takes {pct(span.change or 0)} less time: {span.system / 60:.2f} "
+                            f"minutes -> {span.foil / 60:.2f} minutes") in e.text
+                    assert "better than the system's solution: the planner's solution is not optimal" in e.text
+                    return
+    raise AssertionError("no single-question foil on the built-in scenarios beats ITAGS")
+
+
+def test_an_order_foil_can_be_equivalent_within_z() -> None:
+    system = plan(SAR1)
+    a, b = unordered_pair(SAR1, system)
+    found = []
+    for first, second in [(a, b), (b, a)]:
+        e = explain(SAR1, [f"{second} < {first}"], threshold=10.0)  # asks first before second
+        assert e.feasible and not any(f.kind == "allocation" for f in e.factors)
+        if e.details["equivalent_within_threshold"]:
+            found.append(e)
+    assert found
+    assert "The two solutions are equivalent within Z = 1000%" in found[0].text
+    assert not any(f.critical for f in found[0].factors)
+
+
+def test_a_foil_that_asks_nothing_new_is_answered_as_such() -> None:
+    system = plan(SAR1)
+    task, robot = single_tasks(SAR1, system)[0]
+    e = explain(SAR1, [f"{robot} -> {task}"])
+    assert e.feasible and e.factors == [] and e.infeasibility == []
+    assert e.foil_solution == system and e.details["case"] == "nothing_new"
+    assert e.notes == [f"{robot} is already assigned to {task}"]
+    assert e.text.startswith(f"The foil asks nothing new: {robot} is already assigned to {task}.")
+    before = min(system.tasks, key=lambda n: system.tasks[n].finish)
+    after = max(system.tasks, key=lambda n: system.tasks[n].start)
+    e = explain(SAR1, [f"{after} < {before}"])  # asks `before` first: it already is
+    assert e.details["case"] == "nothing_new" and f"{before} already comes before {after}" in e.text
+
+
+def test_a_question_that_asks_nothing_new_beside_others_is_noted() -> None:
+    task, robot = single_tasks(SAR1, plan(SAR1))[0]
+    e = explain(SAR1, [f"{robot} -> {task}", "dumptruck1 -> D1"])
+    assert e.feasible and e.details["case"] == "feasible"
+    assert e.text.splitlines()[-1] == f"Note: {robot} is already assigned to {task}, so that question asks nothing new."
+
+
+def test_instead_of_a_robot_that_does_not_do_the_task_is_an_error() -> None:
+    with pytest.raises(FoilError, match="is not assigned to D3"):
+        explain(SAR1, ["D3: ambulance1 => firetruck1"])
+
+
+# --- factors, text and solutions agree ----------------------------------------------
+FOILS = [["dumptruck1 -> D1"], ["firetruck2 -> D3"], ["dumptruck1 -> D1", "firetruck2 -> H1"],
+         ["firetruck1 -> H2", "dumptruck1 -> C1"]]
+
+
+@pytest.mark.parametrize("foils", FOILS)
+def test_factors_agree_with_the_two_solutions(foils: Sequence[str]) -> None:
+    e = explain(SAR1, foils)
+    assert e.feasible and e.foil_solution is not None
+    s, f = e.system, e.foil_solution
+    assert e.system == plan(SAR1)
+    changed = [t.name for t in SAR1.tasks if s.allocation[t.name] != f.allocation[t.name]]
+    assert [x.subject for x in e.factors if x.kind == "allocation"] == changed
+    for x in e.factors:
+        if x.kind == "allocation":
+            assert (x.system, x.foil) == (s.allocation[x.subject], f.allocation[x.subject])
+            continue
+        if x.kind == "makespan":
+            expect = (s.makespan, f.makespan)
+        elif x.kind == "task_time":
+            expect = (s.tasks[x.subject].duration, f.tasks[x.subject].duration)
+        else:
+            expect = (s.robot_makespan(x.subject), f.robot_makespan(x.subject))
+        assert (x.system, x.foil) == expect
+        if x.system:
+            assert x.change == pytest.approx((x.foil - x.system) / x.system)
+        assert x.critical == (abs(x.change) > 0.1)
+    assert len([x for x in e.factors if x.kind == "task_time"]) == len(SAR1.tasks)
+    assert len([x for x in e.factors if x.kind == "robot_makespan"]) == len(SAR1.robots)
+
+
+@pytest.mark.parametrize("foils", FOILS)
+def test_numbers_in_the_text_agree_with_the_factors(foils: Sequence[str]) -> None:
+    e = explain(SAR1, foils)
+    span = factor(e, "makespan")
+    makespan_line = r"^User's solution takes (?:(\d+)% (more|less)|the same) time: ([\d.]+) minutes(?: -> ([\d.]+))?"
+    (m,) = lines(e.text, makespan_line)
+    assert float(m.group(3)) == round(span.system / 60, 2)
+    if m.group(1):
+        assert m.group(1) + "%" == pct(span.change or 0) and float(m.group(4)) == round(span.foil / 60, 2)
+        assert (m.group(2) == "more") == (span.foil > span.system)
+    shown = 0
+    for m in lines(e.text, r"^\s+\* (\w+) takes (\d+)% (more|less) time"):
+        kind = "task_time" if m.group(1) in SAR1.task_index else "robot_makespan"
+        x = factor(e, kind, m.group(1))
+        assert m.group(2) + "%" == pct(x.change or 0) and (m.group(3) == "more") == ((x.change or 0) > 0)
+        if kind == "task_time":
+            assert x.critical
+        shown += 1
+    critical_times = {x.subject for x in e.factors if x.kind == "task_time" and x.critical}
+    assert {m.group(1) for m in lines(e.text, r"^\s{8}\* (\w+) ")} == critical_times
+    for x in e.factors:
+        if x.kind == "robot_makespan" and x.critical:
+            assert lines(e.text, rf"^\s{{4}}\* {x.subject} (takes|becomes)")
+    assert shown or not any(x.critical for x in e.factors if x.kind != "allocation")
+
+
+# --- the explainer works through the context's parts ----------------------------------
+class MakespanOnly:
+    def compare(self, domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
+        return [Factor(kind="makespan", subject=None, system=system.makespan, foil=foil.makespan,
+                       change=((foil.makespan or 0) - (system.makespan or 0)) / (system.makespan or 1))]
+
+
+class NothingCritical:
+    def select(self, factors: Sequence[Factor], threshold: float) -> list[Factor]:
+        return [f.model_copy(update={"critical": False}) for f in factors]
+
+
+def test_a_swapped_comparator_and_filter_are_the_ones_used() -> None:
+    e = explain(SAR1, ["dumptruck1 -> D1"], comparator=MakespanOnly())
+    assert [f.kind for f in e.factors] == ["makespan"]
+    assert "can work" not in e.text and e.text.startswith("User's solution takes")
+    quiet = explain(SAR1, ["dumptruck1 -> D1"], filter_=NothingCritical())
+    assert not any(f.critical for f in quiet.factors)
+    assert "equivalent within Z" in quiet.text
+
+
+def test_an_infeasible_system_solution_cannot_be_contrasted() -> None:
+    broken = Solution(feasible=False, makespan=None, allocation={}, infeasibility=[EmptyCoalition(task="D1")])
+    with pytest.raises(Exception, match="system's solution is infeasible"):
+        pipeline.explain(SAR1, broken, [parse_foil("dumptruck1 -> D1", SAR1)], CemrsExplainer(), "cemrs",
+                         context())

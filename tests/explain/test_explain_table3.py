@@ -1,0 +1,74 @@
+"""The three Table III situations: a deliberately wrong D shows in the explanation.
+
+Each test corrupts one entry of a built-in scenario (as the paper's study did), plans S
+with the wrong domain, asks the foil an operator would ask, and checks that the text
+shows the wrong value where the operator can see it.
+"""
+
+from __future__ import annotations
+
+import pytest
+from explain_support import SCENARIOS, explain, factor, lines, pct, plan, scenario
+
+from cemrs_core.solution import TraitDeficit
+
+
+@pytest.mark.parametrize("name", SCENARIOS[:3])
+def test_wrong_robot_trait_shows_the_wrong_vector(name: str) -> None:
+    # Q error: the ambulance type is given a forklift it does not have
+    right = scenario(name)
+    wrong = right.with_trait("ambulance", "forklift", 1)
+    system = plan(wrong)
+    task, robot = next((t, r) for t, r in [(t.name, system.allocation[t.name][0]) for t in wrong.tasks
+                                           if t.kind == "small_debris"] if r.startswith("firetruck"))
+    foil = f"{task}: {robot} => ambulance1"
+    e = explain(wrong, [foil])
+    assert e.feasible
+    req = "[" + ", ".join(f"{v:g}" for v in wrong.Y[wrong.task_index[task]]) + "]"
+    (line,) = [m.string for m in lines(e.text, r"can work " + task)]
+    assert "ambulance([2500, 1, 1, 1]) and" in line or "and ambulance([2500, 1, 1, 1])" in line
+    assert f"can work {task}({req})" in line
+    assert "(vectors: capacity, stretcher, arm, forklift)" in e.text
+    # with the right D the same foil is infeasible, and says what the ambulance lacks
+    fixed = explain(right, [foil])
+    assert not fixed.feasible and fixed.foil_solution is None
+    assert f"ambulance([2500, 1, 1, 0]) cannot work {task}({req}) (ambulance1): lacks forklift " \
+           "(required 1, provided 0)" in fixed.text
+    assert TraitDeficit(task=task, trait="forklift", required=1, provided=0, coalition=["ambulance1"]) \
+        in fixed.infeasibility
+
+
+@pytest.mark.parametrize("name", SCENARIOS[:3])
+def test_wrong_task_requirement_shows_the_wrong_requirement(name: str) -> None:
+    # Y* error: D1 is said to need a stretcher, so S drags the ambulance to the debris
+    wrong = scenario(name).with_requirement("D1", "stretcher", 1)
+    system = plan(wrong)
+    assert "ambulance1" in system.allocation["D1"]
+    req = "[" + ", ".join(f"{v:g}" for v in wrong.Y[wrong.task_index["D1"]]) + "]"
+    assert req.split(", ")[1] == "1"
+    e = explain(wrong, ["why is ambulance1 assigned to D1"])
+    assert not e.feasible
+    others = [r for r in system.allocation["D1"] if r != "ambulance1"]
+    assert f"cannot work D1({req}) ({', '.join(others)}): lacks stretcher (required 1, provided 0)" in e.text
+    feasible = explain(wrong, ["dumptruck1 -> D1"])
+    assert feasible.feasible
+    (line,) = [m.string for m in lines(feasible.text, r"can work D1")]
+    assert f"can work D1({req})" in line and "ambulance([2500, 1, 1, 0])" in line
+
+
+@pytest.mark.parametrize("name", SCENARIOS[:3])
+def test_wrong_speed_shows_both_speeds_and_the_task_time_change(name: str) -> None:
+    # phi error: the ambulance type is given 40 m/s instead of 8
+    wrong = scenario(name).with_speed("ambulance", 40)
+    system = plan(wrong)
+    assert system.allocation["H1"] == ["ambulance1"]
+    e = explain(wrong, ["firetruck1 -> H1"])
+    assert e.feasible
+    h1 = factor(e, "task_time", "H1")
+    assert h1.critical and h1.change is not None and h1.change > 0.1
+    found = lines(e.text, r"^\s+\* H1 takes (\d+)% more time: ambulance\(40\.0m/s\) -> firetruck\(7\.0m/s\)$")
+    assert found and all(m.group(1) + "%" == pct(h1.change) for m in found)
+    # the task line sits under a robot line (the robots of H1's coalition in S')
+    text = e.text.splitlines()
+    first = next(i for i, ln in enumerate(text) if "* H1 takes" in ln)
+    assert any(ln.strip().startswith(("* firetruck1 ", "* ambulance1 ")) for ln in text[:first])
