@@ -41,24 +41,36 @@ def problems(seeds: int) -> Iterator[tuple[str, Domain]]:
 
 
 def foils(domain: Domain, system: Solution) -> list[tuple[str, list[Question]]]:
-    """One foil of each kind, and one with several questions, chosen from S."""
+    """One foil of each kind, and one with several questions, chosen from S.
+
+    Where S allows it the questions keep S' feasible (a robot replaced by one of its own
+    type, a robot taken from a coalition of several), since a feasible S' is the costly
+    case: it is scheduled and compared in full.
+    """
     alloc = system.alloc(domain)
     robots = [r.name for r in domain.robots]
+    kind_of = {r.name: r.type for r in domain.robots}
     out: list[tuple[str, list[Question]]] = []
     for t in domain.tasks:
         outside = [r for r in robots if r not in alloc.coalition(t.name)]
         if outside:
             out.append(("why_not", [WhyNot(robot=outside[0], task=t.name)]))
-            out.append(("instead", [Instead(task=t.name, replaced=alloc.coalition(t.name)[0], by=outside[-1])]))
             break
-    for t in domain.tasks:
-        if alloc.coalition(t.name):
-            out.append(("why", [Why(robot=alloc.coalition(t.name)[-1], task=t.name)]))
-            break
+    swaps = [(t.name, r1, r2) for t in domain.tasks for r1 in alloc.coalition(t.name) for r2 in robots
+             if r2 not in alloc.coalition(t.name) and kind_of[r2] == kind_of[r1]]
+    if swaps:
+        t, r1, r2 = swaps[0]
+        out.append(("instead", [Instead(task=t, replaced=r1, by=r2)]))
+    shared = [t.name for t in domain.tasks if len(alloc.coalition(t.name)) > 1]
+    task = shared[0] if shared else domain.tasks[0].name
+    if alloc.coalition(task):
+        out.append(("why", [Why(robot=alloc.coalition(task)[-1], task=task)]))
     starts = sorted(system.tasks, key=lambda n: (system.tasks[n].start, n))
-    if len(starts) >= 2:
-        a, b = starts[0], starts[-1]
-        out.append(("order", [Order(first=b, second=a)]))
+    for a in starts:  # ask for a task that starts late to come before one that starts early
+        b = next((b for b in reversed(starts) if b != a and not domain.network.has_edge(a, b)), None)
+        if b is not None:
+            out.append(("order", [Order(first=b, second=a)]))
+            break
     if len(out) >= 2:
         out.append(("several", [*out[0][1], *out[-1][1]]))
     return out
@@ -77,6 +89,7 @@ def main() -> int:
     print(f"{'problem':<24} {'foil':<8} {'feasible':<8} {'first ms':>9} {'median ms':>10} {'max ms':>8}")
     firsts: list[float] = []
     medians: list[float] = []
+    feasible_medians: list[float] = []
     for name, domain in problems(args.seeds):
         if len(domain.robots) != 4 or len(domain.tasks) != 7:
             continue
@@ -93,6 +106,8 @@ def main() -> int:
                 feasible = e.feasible
             firsts.append(times[0])
             medians.append(statistics.median(times))
+            if feasible:
+                feasible_medians.append(statistics.median(times))
             print(f"{name:<24} {kind:<8} {str(feasible):<8} {times[0]:9.1f} {statistics.median(times):10.1f} "
                   f"{max(times):8.1f}")
     if not medians:
@@ -103,6 +118,9 @@ def main() -> int:
     verdict = "meets" if overall <= TARGET_MS else "MISSES"
     print(f"\nexplain_seconds over {len(medians)} foils: median {overall:.1f} ms (first answers: median "
           f"{first:.1f} ms, max {max(firsts):.1f} ms); {verdict} the {TARGET_MS:.0f} ms target")
+    if feasible_medians:
+        print(f"feasible S' only ({len(feasible_medians)} foils): median {statistics.median(feasible_medians):.1f} ms, "
+              f"max {max(feasible_medians):.1f} ms")
     return 0
 
 
