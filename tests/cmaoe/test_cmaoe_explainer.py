@@ -5,14 +5,25 @@ from __future__ import annotations
 import re
 
 import pytest
+from cmaoe_support import explain_context, real_planner, uncovering_instead
 
 from cemrs_cmaoe.explainer import CmaoeExplainer
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_core import pipeline
 from cemrs_core.errors import CemrsError
-from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.foil import Order, Why, WhyNot
 from cemrs_core.loader import load_scenario
 from cemrs_core.solution import Solution
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return real_planner()
+
+
+@pytest.fixture(scope="module")
+def context(planner):
+    return explain_context(planner)
 
 
 @pytest.fixture(scope="module")
@@ -28,6 +39,7 @@ def explain(sar1, context, questions, options=None):
 
 def test_repair_explanation(sar1, context):
     domain, system = sar1
+    assert system.allocation["D3"] == ["dumptruck1"]  # ITAGS' choice, the premise of this test
     e = explain(sar1, context, [Why(robot="dumptruck1", task="D3")])
     assert e.explainer == "cmaoe" and e.feasible and e.infeasibility == []
     foil = e.foil_solution
@@ -57,14 +69,20 @@ def parse_table(text: str) -> tuple[str, list[dict[str, tuple[list[str], str]]],
     return lines[0], columns, robots
 
 
-@pytest.mark.parametrize("questions", [
-    [Why(robot="dumptruck1", task="D3")],
-    [Instead(task="D1", replaced="firetruck1", by="dumptruck1")],
-    [Why(robot="firetruck1", task="D1"), WhyNot(robot="dumptruck1", task="H2")],
+def slow_robot_on_h2(domain, system):
+    """The slow dumptruck on H2 (it carries a human to the hospital), and H2 before H1."""
+    assert "dumptruck1" not in system.allocation["H2"]
+    return [WhyNot(robot="dumptruck1", task="H2"), Order(first="H2", second="H1")]
+
+
+@pytest.mark.parametrize("make", [
+    lambda domain, system: [Why(robot=system.allocation["D3"][0], task="D3")],
+    lambda domain, system: [uncovering_instead(domain, system)],
+    slow_robot_on_h2,
 ])
-def test_table_numbers_are_the_differences_of_the_two_solutions(sar1, context, questions):
+def test_table_numbers_are_the_differences_of_the_two_solutions(sar1, context, make):
     domain, system = sar1
-    e = explain(sar1, context, questions)
+    e = explain(sar1, context, make(domain, system))
     foil: Solution | None = e.foil_solution
     assert foil is not None and foil.makespan is not None and system.makespan is not None
     diff = foil.makespan - system.makespan
@@ -87,7 +105,9 @@ def test_table_numbers_are_the_differences_of_the_two_solutions(sar1, context, q
 
 
 def test_nothing_of_the_domain_is_revealed(sar1, context):
-    e = explain(sar1, context, [Instead(task="D1", replaced="firetruck1", by="dumptruck1")])
+    domain, system = sar1
+    e = explain(sar1, context, [uncovering_instead(domain, system)])
+    assert e.details["distance"] > e.details["direct"]["distance"]  # repaired
     assert "m/s" not in e.text and "[" not in e.text and "capacity" not in e.text
 
 
@@ -114,7 +134,8 @@ def test_bounded_search_says_so(sar1, context):
 
 def test_notes_and_nothing_new(sar1, context):
     domain, system = sar1
-    e = explain(sar1, context, [Why(robot="ambulance1", task="D3")])  # not on D3 in S
+    assert "ambulance1" not in system.allocation["D3"]
+    e = explain(sar1, context, [Why(robot="ambulance1", task="D3")])
     assert e.notes == ["ambulance1 is not assigned to D3"]
     assert e.details["distance"] == 0 and e.foil_solution is not None
     assert e.foil_solution.allocation == system.allocation

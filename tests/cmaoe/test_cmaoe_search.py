@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from cmaoe_support import brute_force, real_planner, uncovering_instead
 
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import property_of
@@ -17,6 +18,11 @@ from cemrs_core.domain import Domain
 from cemrs_core.foil import Instead, Order, Why, WhyNot
 from cemrs_core.loader import load_scenario
 from cemrs_core.solution import Allocation
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return real_planner()
 
 
 @pytest.fixture(scope="module")
@@ -55,6 +61,7 @@ def test_repair_on_sar1_is_minimal_against_brute_force(sar1, planner):
     """Without the dumptruck D3 (capacity 4200 + forklift) needs both firetrucks and the
     ambulance: every allocation closer to S that keeps the dumptruck off D3 is infeasible."""
     domain, system = sar1
+    assert system.allocation["D3"] == ["dumptruck1"]  # ITAGS' choice, the premise of this test
     prop, application = property_of(domain, system, [Why(robot="dumptruck1", task="D3")])
     found = closest_solution(domain, system, prop, planner)
     assert not found.direct.feasible
@@ -91,7 +98,7 @@ def test_only_covered_candidates_reach_the_scheduler(sar1, planner):
             seen.append(allocation)
             return planner.complete(d, allocation, orders)
 
-    prop, _ = property_of(domain, system, [Instead(task="D1", replaced="firetruck1", by="dumptruck1")])
+    prop, _ = property_of(domain, system, [uncovering_instead(domain, system)])
     found = closest_solution(domain, system, prop, Recording())
     assert found.solution is not None and found.exact
     assert len(seen) == found.scheduled >= 2
@@ -168,11 +175,11 @@ def courtyard(planner):
     (WhyNot(robot="g1", task="tin"), None),  # g1 cannot get in
     (Instead(task="tin", replaced="g3", by="g2"), None),
 ])
-def test_motion_repairs_match_brute_force(courtyard, planner, brute, question, distance):
+def test_motion_repairs_match_brute_force(courtyard, planner, question, distance):
     domain, system = courtyard
     prop, _ = property_of(domain, system, [question])
     found = closest_solution(domain, system, prop, planner)
-    expected = brute(domain, system, prop, planner)
+    expected = brute_force(domain, system, prop, planner)
     assert found.exact
     if distance is None:
         assert found.solution is None and expected is None
@@ -207,7 +214,7 @@ def random_domain(rng: random.Random) -> Domain:
     })
 
 
-def test_random_small_problems_match_brute_force(planner, brute):
+def test_random_small_problems_match_brute_force(planner):
     rng = random.Random(7)
     checked = 0
     outcomes: list[str] = []
@@ -222,7 +229,7 @@ def test_random_small_problems_match_brute_force(planner, brute):
         orders = [Order(first="t2", second="t0")] if len(domain.tasks) > 2 else []
         prop, _ = property_of(domain, system, [question, *orders])
         found = closest_solution(domain, system, prop, planner)
-        expected = brute(domain, system, prop, planner)
+        expected = brute_force(domain, system, prop, planner)
         assert found.exact
         got = None if found.solution is None else (found.distance, round(found.solution.makespan or 0.0, 6))
         assert got == (None if expected is None else expected[:2]), (domain, question)

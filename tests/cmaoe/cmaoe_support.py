@@ -1,34 +1,29 @@
-"""Fixtures of the CMAoE tests: the real ITAGS planner, the English pack, a context, and
-a brute force over every allocation for small problems."""
+"""Helpers of the CMAoE tests: the real ITAGS planner and an explain context from the
+installed plugins, and a brute force over every allocation for small problems.
+
+(Not a conftest.py: tests elsewhere import ``conftest`` by name, so this folder must not
+shadow it.)"""
 
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
-import pytest
 
 from cemrs_cmaoe.property import Property
 from cemrs_core.domain import Domain
+from cemrs_core.foil import Instead
 from cemrs_core.plugins import Plugins
 from cemrs_core.protocols import ExplainContext, Planner
 from cemrs_core.solution import Allocation, Solution
 
 
-@pytest.fixture(scope="session")
-def plugins() -> Plugins:
-    return Plugins.load(strict=True)
+def real_planner() -> Planner:
+    return Plugins.load(strict=True).planner("itags", seed=0)
 
 
-@pytest.fixture(scope="session")
-def planner(plugins: Plugins) -> Planner:
-    return plugins.planner("itags", seed=0)
-
-
-@pytest.fixture(scope="session")
-def context(plugins: Plugins, planner: Planner) -> ExplainContext:
+def explain_context(planner: Planner) -> ExplainContext:
+    plugins = Plugins.load(strict=True)
     return ExplainContext(planner=planner, planner_name="itags", comparator=plugins.comparator("cemrs"),
                           filter=plugins.filter("threshold"), renderer=plugins.renderer("en"),
                           threshold=0.1)
@@ -57,6 +52,23 @@ def brute_force(domain: Domain, system: Solution, prop: Property,
     return best
 
 
-@pytest.fixture(scope="session")
-def brute() -> Callable[[Domain, Solution, Property, Planner], Any]:
-    return brute_force
+def covered(domain: Domain, task: str, robots: list[str]) -> bool:
+    """Coverage computed here from Q and Y*, independently of the package."""
+    team = [domain.robot_index[r] for r in robots]
+    return bool(team) and bool(np.all(domain.Q[team].sum(axis=0) >= domain.Y[domain.task_index[task]]))
+
+
+def uncovering_instead(domain: Domain, system: Solution) -> Instead:
+    """An "instead" question on S whose direct application leaves its task uncovered while
+    some other team could still cover it (so CMAoE has to repair it)."""
+    robots = [r.name for r in domain.robots]
+    for t in domain.tasks:
+        team = system.allocation[t.name]
+        for r1 in team:
+            for r2 in robots:
+                if r2 in team:
+                    continue
+                after = [r for r in team if r != r1] + [r2]
+                if not covered(domain, t.name, after) and covered(domain, t.name, [r for r in robots if r != r1]):
+                    return Instead(task=t.name, replaced=r1, by=r2)
+    raise AssertionError("S has no task where replacing a robot uncovers it")
