@@ -43,10 +43,11 @@ def context(threshold: float = 0.1, comparator: Comparator | None = None,
     )
 
 
-def explain(domain: Domain, foils: Sequence[str], threshold: float = 0.1, **kw: object) -> Explanation:
+def explain(domain: Domain, foils: Sequence[str], threshold: float = 0.1,
+            comparator: Comparator | None = None, filter_: Filter | None = None) -> Explanation:
     questions = [parse_foil(f, domain) for f in foils]
     return pipeline.explain(domain, plan(domain), questions, PLUGINS.explainer("cemrs"), "cemrs",
-                            context(threshold, **kw))  # type: ignore[arg-type]
+                            context(threshold, comparator, filter_))
 
 
 def factor(e: Explanation, kind: str, subject: str | None = None) -> Factor:
