@@ -63,7 +63,8 @@ def test_templates_de_words_the_same_factors_in_german(de_env: dict[str, str]) -
 def test_templates_de_words_infeasibility_and_plain_text_output(de_env: dict[str, str]) -> None:
     result = run_cli("--templates", "de", "explain", "sar-1", "--foil", "D3: dumptruck1 => ambulance1", env=de_env)
     assert result.returncode == 0, result.stderr
-    assert "Die Lösung des Nutzers ist nicht ausführbar (Vektoren: capacity, stretcher, arm, forklift):" in result.stdout
+    header = "Die Lösung des Nutzers ist nicht ausführbar (Vektoren: capacity, stretcher, arm, forklift):"
+    assert header in result.stdout
     assert ("ambulance([2500, 1, 1, 0]) kann D3([4200, 0, 0, 1]) nicht bearbeiten: es fehlt capacity "
             "(nötig 4200, vorhanden 2500), forklift (nötig 1, vorhanden 0)") in result.stdout
 
