@@ -286,6 +286,13 @@ class MakespanOnly:
                        change=((foil.makespan or 0) - (system.makespan or 0)) / (system.makespan or 1))]
 
 
+class AllocationOnly:
+    def compare(self, domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
+        return [Factor(kind="allocation", subject=t.name, system=system.allocation[t.name],
+                       foil=foil.allocation[t.name], change=None)
+                for t in domain.tasks if system.allocation[t.name] != foil.allocation[t.name]]
+
+
 class NothingCritical:
     def select(self, factors: Sequence[Factor], threshold: float) -> list[Factor]:
         return [f.model_copy(update={"critical": False}) for f in factors]
@@ -295,6 +302,9 @@ def test_a_swapped_comparator_and_filter_are_the_ones_used() -> None:
     e = explain(SAR1, ["dumptruck1 -> D1"], comparator=MakespanOnly())
     assert [f.kind for f in e.factors] == ["makespan"]
     assert "can work" not in e.text and e.text.startswith("User's solution takes")
+    only = explain(SAR1, ["dumptruck1 -> D1"], comparator=AllocationOnly())
+    assert [f.kind for f in only.factors] == ["allocation"]
+    assert "can work D1" in only.text and "User's solution takes" not in only.text
     quiet = explain(SAR1, ["dumptruck1 -> D1"], filter_=NothingCritical())
     assert not any(f.critical for f in quiet.factors)
     assert "equivalent within Z" in quiet.text
