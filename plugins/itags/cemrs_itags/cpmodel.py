@@ -50,17 +50,17 @@ def build_model(
     model = model if model is not None else cp_model.CpModel()
     sm = ScheduleModel(model, resolution, [], [], [list(row) for row in member])
     top = sm.units(horizon) + 1
-    sm.start = [model.NewIntVar(0, top, f"s{m}") for m in range(tables.n_tasks)]
+    sm.start = [model.new_int_var(0, top, f"s{m}") for m in range(tables.n_tasks)]
     for m in range(tables.n_tasks):
         sm.duration.append(_duration(sm, tables, m, top))
     for a, b in sorted(set(precedence)):
-        model.Add(sm.start[b] >= sm.start[a] + sm.duration[a])
+        model.add(sm.start[b] >= sm.start[a] + sm.duration[a])
     for n in range(tables.n_robots):
         sm.arcs.append(_robot_circuit(sm, tables, n))
-    sm.makespan = model.NewIntVar(0, 2 * top, "makespan")
+    sm.makespan = model.new_int_var(0, 2 * top, "makespan")
     for m in range(tables.n_tasks):
-        model.Add(sm.makespan >= sm.start[m] + sm.duration[m])
-    model.Minimize(sm.makespan)
+        model.add(sm.makespan >= sm.start[m] + sm.duration[m])
+    model.minimize(sm.makespan)
     return sm
 
 
@@ -70,36 +70,36 @@ def _duration(sm: ScheduleModel, tables: Tables, m: int, top: int) -> cp_model.I
     if all(isinstance(x, bool) for x in row):
         return sm.units(tables.task_time(m, fixed)) if fixed else 0
     model = sm.model
-    duration = model.NewIntVar(sm.units(tables.work[m]), top, f"d{m}")
+    duration = model.new_int_var(sm.units(tables.work[m]), top, f"d{m}")
     ground = [x for n, x in enumerate(row) if x is not False and tables.mobility[n] == "ground"]
     any_ground: cp_model.IntVar | bool = False
     if ground:
-        any_ground = model.NewBoolVar(f"ground{m}")
-        model.AddMaxEquality(any_ground, [_as_lit(model, x) for x in ground])
+        any_ground = model.new_bool_var(f"ground{m}")
+        model.add_max_equality(any_ground, [_as_lit(model, x) for x in ground])
     for n, x in enumerate(row):
         if x is False:
             continue
         own = tables.task_len[tables.mobility[n]][m]
         if math.isinf(own):
-            model.Add(_as_lit(model, x) == 0)
+            model.add(_as_lit(model, x) == 0)
             continue
         air = tables.task_len["aerial"][m] if "aerial" in tables.task_len else own
         lit = _as_lit(model, x)
-        model.Add(duration >= sm.units(tables.work[m] + air / tables.speed[n])).OnlyEnforceIf(lit)
+        model.add(duration >= sm.units(tables.work[m] + air / tables.speed[n])).only_enforce_if(lit)
         if ground and not isinstance(any_ground, bool):
             g_len = tables.task_len["ground"][m]
             if math.isinf(g_len):
-                model.AddBoolOr([lit.Not(), any_ground.Not()])
+                model.add_bool_or([lit.Not(), any_ground.Not()])
             else:
-                model.Add(duration >= sm.units(tables.work[m] + g_len / tables.speed[n])
-                          ).OnlyEnforceIf([lit, any_ground])
+                model.add(duration >= sm.units(tables.work[m] + g_len / tables.speed[n])
+                          ).only_enforce_if([lit, any_ground])
     return duration
 
 
 def _as_lit(model: cp_model.CpModel, x: Membership) -> cp_model.IntVar:
     if isinstance(x, bool):
-        lit = model.NewBoolVar("")
-        model.Add(lit == int(x))
+        lit = model.new_bool_var("")
+        model.add(lit == int(x))
         return lit
     return x
 
@@ -110,41 +110,41 @@ def _robot_circuit(sm: ScheduleModel, tables: Tables, n: int) -> dict[tuple[int,
     if not tasks:
         return {}
     arcs: dict[tuple[int, int], cp_model.IntVar] = {}
-    circuit: list[tuple[int, int, cp_model.IntVar]] = []
+    circuit: list[tuple[int, int, cp_model.LiteralT]] = []
     node = {m: i + 1 for i, m in enumerate(tasks)}
     for m in tasks:
         x = sm.member[m][n]
-        if x is not True:
-            circuit.append((node[m], node[m], x.Not()))  # type: ignore[union-attr]
+        if not isinstance(x, bool):
+            circuit.append((node[m], node[m], x.Not()))
         travel = tables.start_time[n][m]
         if math.isfinite(travel):
-            lit = model.NewBoolVar(f"r{n}:depot>{m}")
-            model.Add(sm.start[m] >= sm.units(travel)).OnlyEnforceIf(lit)
+            lit = model.new_bool_var(f"r{n}:depot>{m}")
+            model.add(sm.start[m] >= sm.units(travel)).only_enforce_if(lit)
             arcs[(-1, m)] = lit
             circuit.append((0, node[m], lit))
-        back = model.NewBoolVar(f"r{n}:{m}>depot")
+        back = model.new_bool_var(f"r{n}:{m}>depot")
         arcs[(m, -1)] = back
         circuit.append((node[m], 0, back))
         for k in tasks:
             travel = tables.move_time[n][m][k]
             if k == m or math.isinf(travel):
                 continue
-            lit = model.NewBoolVar(f"r{n}:{m}>{k}")
-            model.Add(
+            lit = model.new_bool_var(f"r{n}:{m}>{k}")
+            model.add(
                 sm.start[k] >= sm.start[m] + sm.duration[m] + sm.units(travel)
-            ).OnlyEnforceIf(lit)
+            ).only_enforce_if(lit)
             arcs[(m, k)] = lit
             circuit.append((node[m], node[k], lit))
     if any(sm.member[m][n] is not True for m in tasks):
-        idle = model.NewBoolVar(f"r{n}:idle")
+        idle = model.new_bool_var(f"r{n}:idle")
         circuit.append((0, 0, idle))
         for m in tasks:
             x = sm.member[m][n]
-            if x is True:
-                model.Add(idle == 0)
+            if isinstance(x, bool):
+                model.add(idle == 0)
             else:
-                model.AddImplication(idle, x.Not())  # type: ignore[union-attr]
-    model.AddCircuit(circuit)
+                model.add_implication(idle, x.Not())
+    model.add_circuit(circuit)
     return arcs
 
 
@@ -152,7 +152,7 @@ def routes_of(sm: ScheduleModel, solver: cp_model.CpSolver) -> list[list[int]]:
     """Each robot's tasks in the order of its circuit in the solver's solution."""
     routes: list[list[int]] = []
     for arcs in sm.arcs:
-        nxt = {a: b for (a, b), lit in arcs.items() if solver.BooleanValue(lit)}
+        nxt = {a: b for (a, b), lit in arcs.items() if solver.boolean_value(lit)}
         route: list[int] = []
         here = nxt.get(-1, -1)
         while here != -1:

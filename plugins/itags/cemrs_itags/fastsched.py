@@ -1,21 +1,28 @@
 """A fast list scheduler, used inside the allocation search (and to hint CP-SAT).
 
 Tasks are placed one at a time: among the tasks whose predecessors are all placed, the
-one that can start earliest (its members' arrivals from where they are, its
-predecessors' finishes) goes next, ties to the lower task index. Each member then
-stands at the task's destination at its finish. Tasks with no robot yet (a partial
-allocation) take the ``durations`` given for them and need no travel, so a chain of
-precedence through them still counts. The result is a valid schedule for the allocation
-(not always the best one); the exact scheduler is ``scheduler.schedule``.
+one its assigned robots can start earliest (their arrivals from where they stand, its
+predecessors' finishes) goes next, ties to the lower task index. Each member then stands
+at the task's destination at its finish.
+
+For a partial allocation (``coverage`` given), a task that its robots do not cover yet
+is completed when it is placed: robots able to reach it that bring a trait still short
+join one at a time, the one that can arrive first each time (ties to the larger share of
+what is short, then the lower index). The makespan is then that of a full plan built
+from the partial one, so adding a robot is judged by what the whole plan will cost.
+The result is a valid schedule (not always the best); the exact one is
+``scheduler.schedule``.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from cemrs_itags.tables import Tables
+
+EPS = 1e-9
 
 
 @dataclass(frozen=True)
@@ -35,43 +42,85 @@ class Precedence:
         return cls(tuple(tuple(s) for s in succ), tuple(indeg))
 
 
+@dataclass(frozen=True)
+class Coverage:
+    """What completing a task needs: trait rows of robots and tasks, who can reach what."""
+
+    traits: tuple[tuple[float, ...], ...]  # Q, per robot
+    required: tuple[tuple[float, ...], ...]  # Y*, per task
+    able: tuple[tuple[int, ...], ...]  # per task, robots that can work it
+
+
+@dataclass(frozen=True)
+class FastSchedule:
+    makespan: float
+    flow: float  # sum of the tasks' finish times (a tie-breaker between plans)
+    routes: list[list[int]]
+    coalitions: list[tuple[int, ...]]  # as completed
+
+
 def list_schedule(
     tables: Tables,
     coalitions: Sequence[Sequence[int]],
     durations: Sequence[float],
     precedence: Precedence,
-) -> tuple[float, list[list[int]]] | None:
-    """(makespan, routes) of the list schedule, or None when no valid one exists.
+    coverage: Coverage | None = None,
+) -> FastSchedule | None:
+    """The list schedule, or None when no valid one exists.
 
-    None when a needed path is missing (infinite travel) or the precedence has a cycle.
+    None when a needed path is missing (infinite travel), a task cannot be completed, or
+    the precedence has a cycle. ``durations`` holds beta_m of each given coalition.
     """
     start_time, move_time = tables.start_time, tables.move_time
     avail = [0.0] * tables.n_robots
     loc = [-1] * tables.n_robots
     routes: list[list[int]] = [[] for _ in range(tables.n_robots)]
+    done: list[tuple[int, ...]] = [tuple(c) for c in coalitions]
     indeg = list(precedence.indeg)
     ready_at = [0.0] * len(durations)
     ready = [m for m, d in enumerate(indeg) if d == 0]
-    makespan = 0.0
+    makespan = flow = 0.0
     placed = 0
+
+    def arrival(n: int, m: int) -> float:
+        where = loc[n]
+        return avail[n] + (start_time[n][m] if where < 0 else move_time[n][where][m])
+
+    short = _shortfalls(coverage, done) if coverage is not None else [None] * len(done)
+    helpers = [None if sh is None else _helpers(coverage, m, done[m], sh)  # type: ignore[arg-type]
+               for m, sh in enumerate(short)]
     while ready:
-        best_i, best_s = -1, math.inf
+        best_i, best_s = 0, math.inf
         for i, m in enumerate(ready):
             s = ready_at[m]
             for n in coalitions[m]:
-                where = loc[n]
-                t = avail[n] + (start_time[n][m] if where < 0 else move_time[n][where][m])
+                t = arrival(n, m)
+                if t > s:
+                    s = t
+            extra = helpers[m]
+            if extra is not None:  # not covered yet: the first helper to arrive, at best
+                t = min((arrival(n, m) for n in extra), default=math.inf)
                 if t > s:
                     s = t
             if s < best_s or (s == best_s and m < ready[best_i]):
                 best_i, best_s = i, s
-        if math.isinf(best_s):  # every ready task needs a path that does not exist
-            return None
         m = ready.pop(best_i)
-        f = best_s + durations[m]
+        members = done[m]
+        duration = durations[m]
+        missing = short[m]
+        if missing is not None and coverage is not None:
+            completed = _complete(tables, coverage, m, members, missing, ready_at[m], arrival)
+            if completed is None:
+                return None
+            members, best_s, duration = completed
+            done[m] = members
+        if math.isinf(best_s):  # a member cannot get there
+            return None
+        f = best_s + duration
         makespan = max(makespan, f)
+        flow += f
         placed += 1
-        for n in coalitions[m]:
+        for n in members:
             avail[n], loc[n] = f, m
             routes[n].append(m)
         for b in precedence.succ[m]:
@@ -82,4 +131,53 @@ def list_schedule(
                 ready.append(b)
     if placed < len(durations):
         return None
-    return makespan, routes
+    return FastSchedule(makespan, flow, routes, done)
+
+
+def _shortfalls(coverage: Coverage, coalitions: Sequence[tuple[int, ...]]) -> list[list[float] | None]:
+    """Per task, what its coalition still lacks of each trait (None when covered)."""
+    out: list[list[float] | None] = []
+    for m, members in enumerate(coalitions):
+        short = list(coverage.required[m])
+        for n in members:
+            short = [s - q for s, q in zip(short, coverage.traits[n], strict=True)]
+        out.append([max(s, 0.0) for s in short] if any(s > EPS for s in short) else None)
+    return out
+
+
+def _helpers(coverage: Coverage, m: int, members: tuple[int, ...], short: list[float]) -> list[int]:
+    """Robots able to work task m, not in it, that bring a trait it lacks."""
+    return [n for n in coverage.able[m] if n not in members
+            and any(s > EPS and q > 0 for s, q in zip(short, coverage.traits[n], strict=True))]
+
+
+def _complete(
+    tables: Tables, coverage: Coverage, m: int, members: tuple[int, ...], short: list[float],
+    ready_at: float, arrival: Callable[[int, int], float],
+) -> tuple[tuple[int, ...], float, float] | None:
+    """Complete task m's coalition; (members, start, duration), or None when impossible.
+
+    Each step adds the helper with which the task would finish earliest (its arrival and
+    the slowest member's speed both count), ties to the larger share of what is short,
+    then the lower index.
+    """
+    need = coverage.required[m]
+    chosen = list(members)
+    start = max([ready_at, *(arrival(n, m) for n in members)])
+    while any(s > EPS for s in short):
+        pick: tuple[float, float, int, float] | None = None
+        for n in _helpers(coverage, m, tuple(chosen), short):
+            gain = sum(min(s, q) / r for s, q, r in zip(short, coverage.traits[n], need, strict=True)
+                       if s > EPS)
+            begin = max(start, arrival(n, m))
+            finish = begin + tables.task_time(m, (*chosen, n))
+            key = (finish, -gain, n, begin)
+            if pick is None or key < pick:
+                pick = key
+        if pick is None:
+            return None
+        n, start = pick[2], pick[3]
+        chosen.append(n)
+        short = [max(s - q, 0.0) for s, q in zip(short, coverage.traits[n], strict=True)]
+    full = tuple(sorted(chosen))
+    return full, start, tables.task_time(m, full)

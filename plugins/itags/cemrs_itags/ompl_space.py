@@ -90,7 +90,7 @@ class SpaceInformation:
         return s
 
 
-class _SegmentValidator(ob.MotionValidator):  # type: ignore[misc]
+class _SegmentValidator(ob.MotionValidator):
     """OMPL motion check by the map's exact segment test (no discretisation)."""
 
     def __init__(self, si: Any, free_space: FreeSpace) -> None:

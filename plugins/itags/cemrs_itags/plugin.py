@@ -17,7 +17,9 @@ __all__ = ["cemrs_planners", "cemrs_scenario_readers"]
 
 
 def _make(options: Any, seed: int) -> ItagsPlanner:
-    return ItagsPlanner(options if isinstance(options, ItagsOptions) else ItagsOptions.model_validate(options or {}), seed)
+    if not isinstance(options, ItagsOptions):
+        options = ItagsOptions.model_validate(options or {})
+    return ItagsPlanner(options, seed)
 
 
 @hookimpl

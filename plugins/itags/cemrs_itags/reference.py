@@ -33,7 +33,7 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
     """The makespan-optimal allocation and schedule (or the best found and a bound)."""
     model = cp_model.CpModel()
     member: list[list[Membership]] = [
-        [model.NewBoolVar(f"x{m},{n}") if tables.can_work(n, m) else False
+        [model.new_bool_var(f"x{m},{n}") if tables.can_work(n, m) else False
          for n in range(tables.n_robots)]
         for m in range(tables.n_tasks)
     ]
@@ -41,21 +41,21 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
                      lambda_worst(tables), model)
     q, y = tables.domain.Q, tables.domain.Y
     for m, row in enumerate(member):
-        model.AddBoolOr([x for x in row if not isinstance(x, bool)])  # a robot at least
+        model.add_bool_or([x for x in row if not isinstance(x, bool)])  # a robot at least
         for u in range(len(tables.domain.traits)):
             need = int(math.ceil(y[m, u] * TRAIT_SCALE - 1e-6))
             if need <= 0:
                 continue
             terms = [int(round(q[n, u] * TRAIT_SCALE)) * x for n, x in enumerate(row)
                      if not isinstance(x, bool) and q[n, u] > 0]
-            model.Add(sum(terms) >= need)
+            model.add(sum(terms) >= need)
     solver = solver_for(deterministic_seconds, seed)
-    status = solver.Solve(model)
-    bound = solver.BestObjectiveBound() * options.scheduler_resolution
+    status = solver.solve(model)
+    bound = solver.best_objective_bound * options.scheduler_resolution
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         return Reference(None, None, False, bound)
     coalitions = [tuple(n for n, x in enumerate(row)
-                        if not isinstance(x, bool) and solver.BooleanValue(x))
+                        if not isinstance(x, bool) and solver.boolean_value(x))
                   for row in member]
     sched = forward_pass(tables, coalitions, routes_of(sm, solver), tables.precedence)
     return Reference(coalitions, sched, status == cp_model.OPTIMAL, bound)

@@ -40,19 +40,19 @@ def schedule(
     """The best schedule of ``coalitions`` (each non-empty) under ``precedence``."""
     durations = [tables.task_time(m, c) for m, c in enumerate(coalitions)]
     hint = list_schedule(tables, coalitions, durations, Precedence.of(tables.n_tasks, precedence))
-    hinted = None if hint is None else forward_pass(tables, coalitions, hint[1], precedence)
+    hinted = None if hint is None else forward_pass(tables, coalitions, hint.routes, precedence)
     members = {(m, n) for m, c in enumerate(coalitions) for n in c}
     member = [[(m, n) in members for n in range(tables.n_robots)] for m in range(tables.n_tasks)]
     sm = build_model(tables, member, precedence, options.scheduler_resolution, lambda_worst(tables))
     if hinted is not None:
         for m, s in enumerate(hinted.start):
-            sm.model.AddHint(sm.start[m], sm.units(s))
+            sm.model.add_hint(sm.start[m], sm.units(s))
         for n, arcs in enumerate(sm.arcs):
             used = set(zip([-1, *hinted.routes[n]], [*hinted.routes[n], -1], strict=True))
             for arc, lit in arcs.items():
-                sm.model.AddHint(lit, arc in used)
+                sm.model.add_hint(lit, arc in used)
     solver = solver_for(options.scheduler_time_limit, seed)
-    status = solver.Solve(sm.model)
+    status = solver.solve(sm.model)
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         if status == cp_model.INFEASIBLE or hinted is None:
             return ExactSchedule(None, status == cp_model.INFEASIBLE, 0.0)
@@ -62,6 +62,6 @@ def schedule(
     if best is None or (hinted is not None and hinted.makespan < best.makespan):
         best = hinted
     optimal = status == cp_model.OPTIMAL
-    objective = solver.ObjectiveValue()
-    gap = 0.0 if optimal or objective <= 0 else (objective - solver.BestObjectiveBound()) / objective
+    objective = solver.objective_value
+    gap = 0.0 if optimal or objective <= 0 else (objective - solver.best_objective_bound) / objective
     return ExactSchedule(best, optimal, max(0.0, gap))

@@ -3,15 +3,17 @@
 A node is an allocation; the root is the empty one and each edge adds one robot to one
 task. A child is generated only when the robot brings some trait the task still lacks
 (so the shortfall drops) and the robot can reach the task. Each child is scored with
-TETAQ = w_apr * APR + w_nsq * NSQ, its makespan taken from the list scheduler (tasks
-still without robots keep their shortest possible duration, the static one plus their
-own motion at the team's top speed, and need no travel). The open list pops the lowest
-score, ties to the earlier generated node, so the search is deterministic. The goal is
-the first popped node with APR 0 and a valid schedule.
+TETAQ = w_apr * APR + w_nsq * NSQ. Its makespan comes from the list scheduler, which
+completes every task the partial allocation does not cover yet (empty coalitions
+included) with the robots that can arrive first, so NSQ judges a partial allocation by
+the full plan it leads to. The open list pops the lowest score; ties go to the lower sum
+of task finish times, then to the earlier generated node, so the search is
+deterministic. The goal is the first popped node with APR 0 and a valid schedule.
 
 The search stops at ``node_budget`` expansions or ``time_limit`` seconds; it then
-completes the allocation of the best node it popped (lowest APR, then score) greedily,
-each step taking the child of lowest score, and says so in its result.
+returns the best goal node generated so far (lowest score) or, when there is none,
+completes the best popped node (lowest APR, then score) greedily, each step taking the
+child of lowest score; the result says which limit stopped it.
 """
 
 from __future__ import annotations
@@ -23,27 +25,32 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cemrs_itags.fastsched import Precedence, list_schedule
+from cemrs_itags.completion import Completer
+from cemrs_itags.fastsched import Coverage, Precedence
 from cemrs_itags.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.tables import Tables
 
 EPS = 1e-9
+Coalitions = tuple[tuple[int, ...], ...]
 
 
 @dataclass
 class _Node:
-    coalitions: tuple[tuple[int, ...], ...]
+    coalitions: Coalitions
     shortfall: np.ndarray  # M x U, max(Y - A Q, 0)
-    durations: list[float]
     apr: float
     score: float
     makespan: float
+    flow: float
+
+    def key(self) -> tuple[float, float]:
+        return (self.score, self.flow)
 
 
 @dataclass(frozen=True)
 class SearchResult:
-    coalitions: tuple[tuple[int, ...], ...] | None  # None: no allocation found
+    coalitions: Coalitions | None  # None: no allocation found
     nodes_expanded: int
     nodes_generated: int
     scheduler_calls: int
@@ -57,27 +64,26 @@ class AllocationSearch:
         domain = tables.domain
         self.Q = np.asarray(domain.Q, dtype=float)
         self.Y = np.asarray(domain.Y, dtype=float)
-        self.total = float(self.Y.sum())
         self.best, self.worst = lambda_best(tables), lambda_worst(tables)
         self.prec = Precedence.of(tables.n_tasks, tables.precedence)
-        top = max(tables.speed)
-        self.placeholder = [
-            tables.work[m] + min(v[m] for v in tables.task_len.values()) / top
-            for m in range(tables.n_tasks)
-        ]
-        self.able = [[n for n in range(tables.n_robots) if tables.can_work(n, m)]
-                     for m in range(tables.n_tasks)]
-        self.scheduler_calls = 0
+        self.able = tuple(tuple(n for n in range(tables.n_robots) if tables.can_work(n, m))
+                          for m in range(tables.n_tasks))
+        self.coverage = Coverage(
+            traits=tuple(tuple(float(x) for x in row) for row in self.Q),
+            required=tuple(tuple(float(x) for x in row) for row in self.Y),
+            able=self.able,
+        )
+        self.completer = Completer(tables, self.coverage, self.prec)
         self._counter = 0
 
     def run(self) -> SearchResult:
         deadline = time.perf_counter() + self.opts.time_limit
-        root = self._node(tuple(() for _ in range(self.t.n_tasks)), self.Y.copy(),
-                          list(self.placeholder))
-        heap: list[tuple[float, int, _Node]] = [(root.score, self._tick(), root)]
+        root = self._node(tuple(() for _ in range(self.t.n_tasks)), self.Y.copy())
+        heap: list[tuple[tuple[float, float], int, _Node]] = [(root.key(), self._tick(), root)]
         seen = {root.coalitions}
         expanded = 0
         best_popped = root
+        best_goal: _Node | None = None
         limit: str | None = None
         while heap:
             if expanded >= self.opts.node_budget:
@@ -87,7 +93,7 @@ class AllocationSearch:
                 limit = "time"
                 break
             _, _, node = heapq.heappop(heap)
-            if node.apr <= EPS and math.isfinite(node.makespan):
+            if self._is_goal(node):
                 return self._result(node.coalitions, expanded, len(seen), None)
             expanded += 1
             if (node.apr, node.score) < (best_popped.apr, best_popped.score):
@@ -96,26 +102,30 @@ class AllocationSearch:
                 if child.coalitions in seen or math.isinf(child.score):
                     continue
                 seen.add(child.coalitions)
-                heapq.heappush(heap, (child.score, self._tick(), child))
-        found = self._complete_greedily(best_popped)
+                if self._is_goal(child) and (best_goal is None or child.key() < best_goal.key()):
+                    best_goal = child
+                heapq.heappush(heap, (child.key(), self._tick(), child))
+        found = best_goal.coalitions if best_goal is not None else self._complete_greedily(best_popped)
         return self._result(found, expanded, len(seen), limit or "exhausted")
 
-    def _result(self, found: tuple[tuple[int, ...], ...] | None, expanded: int, generated: int,
+    @staticmethod
+    def _is_goal(node: _Node) -> bool:
+        return node.apr <= EPS and math.isfinite(node.makespan)
+
+    def _result(self, found: Coalitions | None, expanded: int, generated: int,
                 limit: str | None) -> SearchResult:
-        return SearchResult(found, expanded, generated, self.scheduler_calls, limit)
+        return SearchResult(found, expanded, generated, self.completer.scheduler_calls, limit)
 
     def _tick(self) -> int:
         self._counter += 1
         return self._counter
 
-    def _node(self, coalitions: tuple[tuple[int, ...], ...], shortfall: np.ndarray,
-              durations: list[float]) -> _Node:
-        self.scheduler_calls += 1
-        result = list_schedule(self.t, coalitions, durations, self.prec)
-        makespan = math.inf if result is None else result[0]
-        a = apr(self.Y, self.Y - shortfall) if self.total > 0 else 0.0
+    def _node(self, coalitions: Coalitions, shortfall: np.ndarray) -> _Node:
+        value = self.completer.evaluate(coalitions)
+        makespan, flow = (math.inf, math.inf) if value is None else value
+        a = apr(self.Y, self.Y - shortfall)
         score = tetaq(a, nsq(makespan, self.best, self.worst), self.opts.w_apr, self.opts.w_nsq)
-        return _Node(coalitions, shortfall, durations, a, score, makespan)
+        return _Node(coalitions, shortfall, a, score, makespan, flow)
 
     def _children(self, node: _Node) -> list[_Node]:
         out: list[_Node] = []
@@ -131,15 +141,13 @@ class AllocationSearch:
                 coalitions = node.coalitions[:m] + (members,) + node.coalitions[m + 1:]
                 shortfall = node.shortfall.copy()
                 shortfall[m] = np.maximum(shortfall[m] - self.Q[n], 0.0)
-                durations = list(node.durations)
-                durations[m] = self.t.task_time(m, members)
-                out.append(self._node(coalitions, shortfall, durations))
+                out.append(self._node(coalitions, shortfall))
         return out
 
-    def _complete_greedily(self, node: _Node) -> tuple[tuple[int, ...], ...] | None:
-        while node.apr > EPS or math.isinf(node.makespan):
+    def _complete_greedily(self, node: _Node) -> Coalitions | None:
+        while not self._is_goal(node):
             children = [c for c in self._children(node) if math.isfinite(c.score)]
             if not children:
                 return None
-            node = min(children, key=lambda c: (c.score, c.apr))
+            node = min(children, key=_Node.key)
         return node.coalitions

@@ -10,6 +10,7 @@ whose speeds were edited gets the same paths back from the motion cache.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from cemrs_core import Domain
@@ -47,11 +48,11 @@ class Tables:
         plan = self.plans[(mobility, a, b)]
         return INF if plan is None else plan.length
 
-    def coalition_mobility(self, members: list[int] | tuple[int, ...]) -> Mobility:
+    def coalition_mobility(self, members: Sequence[int]) -> Mobility:
         """A coalition moves on the ground when any member does."""
         return "ground" if any(self.mobility[n] == "ground" for n in members) else "aerial"
 
-    def task_time(self, m: int, members: list[int] | tuple[int, ...]) -> float:
+    def task_time(self, m: int, members: Sequence[int]) -> float:
         """beta_m = w_m + dist(origin_m, destination_m) / slowest member's speed."""
         length = self.task_len[self.coalition_mobility(members)][m]
         if length == 0:

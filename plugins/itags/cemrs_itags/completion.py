@@ -1,0 +1,127 @@
+"""How the search judges a partial allocation: by a full plan it can grow into.
+
+NSQ needs a makespan for allocations that do not cover every task yet. Each task that
+its coalition does not cover (an empty coalition included) is completed, for the
+schedule only, with robots of a *default plan*: a full allocation built once per
+search, and then with the able robot that covers the largest share of what is still
+short (ties to the faster robot, then the lower index). Because every node is completed
+the same way, two siblings differ in their makespan only by what their own edge
+changed.
+
+The default plan starts from the list scheduler's own completion of the empty
+allocation (robots join each task as it is placed, the one finishing it earliest each
+time) and is then improved by local search: each task's coalition in turn is replaced
+by every other minimal coalition of one or two able robots that covers it, alone or
+together with moving one task of the robots it takes to another of its coalitions,
+keeping the first change that makes the list schedule's makespan (then its sum of finish
+times) drop, until a pass changes nothing or ``passes`` passes are done.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+
+import numpy as np
+
+from cemrs_itags.fastsched import Coverage, Precedence, list_schedule
+from cemrs_itags.tables import Tables
+
+EPS = 1e-9
+Coalitions = tuple[tuple[int, ...], ...]
+
+
+class Completer:
+    def __init__(self, tables: Tables, coverage: Coverage, precedence: Precedence,
+                 passes: int = 3) -> None:
+        self.t = tables
+        self.coverage = coverage
+        self.prec = precedence
+        self.Q = np.asarray(tables.domain.Q, dtype=float)
+        self.Y = np.asarray(tables.domain.Y, dtype=float)
+        self._durations: dict[tuple[int, tuple[int, ...]], float] = {}
+        self._completed: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
+        self.scheduler_calls = 0
+        self.default: Coalitions = tuple(() for _ in range(tables.n_tasks))
+        empty = [() for _ in range(tables.n_tasks)]
+        self.scheduler_calls += 1
+        start = list_schedule(tables, empty, [0.0] * tables.n_tasks, precedence, coverage)
+        if start is not None:
+            self.default = self._improve(tuple(start.coalitions), passes)
+
+    def duration(self, m: int, members: tuple[int, ...]) -> float:
+        key = (m, members)
+        if key not in self._durations:
+            self._durations[key] = self.t.task_time(m, members) if members else self.t.work[m]
+        return self._durations[key]
+
+    def evaluate(self, coalitions: Sequence[tuple[int, ...]]) -> tuple[float, float] | None:
+        """(makespan, sum of finishes) of the list schedule of the completed allocation."""
+        full = [self.complete(m, c) for m, c in enumerate(coalitions)]
+        self.scheduler_calls += 1
+        result = list_schedule(self.t, full, [self.duration(m, c) for m, c in enumerate(full)],
+                               self.prec)
+        return None if result is None else (result.makespan, result.flow)
+
+    def complete(self, m: int, members: tuple[int, ...]) -> tuple[int, ...]:
+        """Task m's coalition made to cover it (itself when it already does)."""
+        key = (m, members)
+        if key not in self._completed:
+            need = self.Y[m]
+            chosen = list(members)
+            short = np.maximum(need - self.Q[chosen].sum(axis=0), 0.0) if chosen else need.copy()
+            preferred = [n for n in self.default[m] if n not in chosen]
+            while (short > EPS).any():
+                lacking = short > EPS
+                pool = [n for n in preferred if n not in chosen and (self.Q[n][lacking] > 0).any()]
+                if not pool:
+                    gains = [(float((np.minimum(short, self.Q[n])[lacking] / need[lacking]).sum()),
+                              self.t.speed[n], -n) for n in self.coverage.able[m] if n not in chosen]
+                    best = max(gains, default=(0.0, 0.0, 0))
+                    if best[0] <= 0:
+                        break
+                    pool = [-best[2]]
+                chosen.append(pool[0])
+                short = np.maximum(short - self.Q[pool[0]], 0.0)
+            self._completed[key] = tuple(sorted(chosen))
+        return self._completed[key]
+
+    def _covers(self, m: int, members: tuple[int, ...]) -> bool:
+        return bool((self.Q[list(members)].sum(axis=0) + EPS >= self.Y[m]).all())
+
+    def _alternatives(self, m: int) -> list[tuple[int, ...]]:
+        able = self.coverage.able[m]
+        singles: list[tuple[int, ...]] = [(n,) for n in able if self._covers(m, (n,))]
+        pairs = [p for p in itertools.combinations(able, 2)
+                 if self._covers(m, p) and not any(self._covers(m, (n,)) for n in p)]
+        return [*singles, *pairs]
+
+    def _improve(self, plan: Coalitions, passes: int) -> Coalitions:
+        options = [self._alternatives(m) for m in range(self.t.n_tasks)]
+        best = self._plain(plan)
+        for _ in range(passes):
+            changed = False
+            for m in range(self.t.n_tasks):
+                for alt in options[m]:
+                    if alt == plan[m]:
+                        continue
+                    moved = plan[:m] + (alt,) + plan[m + 1:]
+                    trials = [moved] + [  # or move one task off the robots that took m
+                        moved[:k] + (other,) + moved[k + 1:]
+                        for k in range(self.t.n_tasks) if k != m and set(moved[k]) & set(alt)
+                        for other in options[k] if other != moved[k]
+                    ]
+                    for trial in trials:
+                        value = self._plain(trial)
+                        if value is not None and (best is None or value < best):
+                            plan, best, changed = trial, value, True
+                            break
+            if not changed:
+                break
+        return plan
+
+    def _plain(self, plan: Coalitions) -> tuple[float, float] | None:
+        self.scheduler_calls += 1
+        result = list_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
+                               self.prec)
+        return None if result is None else (result.makespan, result.flow)
