@@ -81,8 +81,8 @@ def objective_table(domain: Domain, system: Solution, foil: Solution) -> Objecti
         if down or up:
             columns.append(Column(
                 robot=robot.name,
-                decrease=Cell(down, sum(-diff[t] for t in down)),
-                increase=Cell(up, sum(diff[t] for t in up)),
+                decrease=Cell(down, sum((-diff[t] for t in down), 0.0)),
+                increase=Cell(up, sum((diff[t] for t in up), 0.0)),
             ))
     changed = tuple((t, d) for t, d in diff.items() if abs(d) > EPS)
     return ObjectiveTable(system.makespan, foil.makespan, tuple(columns), changed)
