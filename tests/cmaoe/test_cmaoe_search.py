@@ -17,7 +17,7 @@ from cemrs_cmaoe.search import closest_solution, compositions
 from cemrs_core.domain import Domain
 from cemrs_core.foil import Instead, Order, Why, WhyNot
 from cemrs_core.loader import load_scenario
-from cemrs_core.solution import Allocation
+from cemrs_core.solution import Allocation, NoMotionPlan, Solution
 
 
 @pytest.fixture(scope="module")
@@ -236,3 +236,38 @@ def test_random_small_problems_match_brute_force(planner):
         outcomes.append("none" if got is None else "direct" if got[0] == found.direct_distance else "repair")
         checked += 1
     assert {"none", "direct", "repair"} <= set(outcomes), outcomes  # every case was exercised
+
+
+class Refusing:
+    """The real planner, except that every candidate after the direct application fails
+    with ``reasons(allocation)``: a planner that breaks the assumptions of the proof."""
+
+    def __init__(self, planner, reasons):
+        self.planner, self.reasons, self.calls = planner, reasons, 0
+
+    def plan(self, domain):
+        return self.planner.plan(domain)
+
+    def complete(self, domain, allocation, orders=None):
+        self.calls += 1
+        if self.calls == 1:
+            return self.planner.complete(domain, allocation, orders)
+        return Solution(feasible=False, makespan=None, allocation=allocation.as_dict(),
+                        infeasibility=self.reasons(domain, allocation))
+
+
+def test_a_planner_contradicting_the_proof_is_not_called_exact(sar1, planner):
+    domain, system = sar1
+    prop, _ = property_of(domain, system, [Why(robot="dumptruck1", task="D3")])
+    task, team = next((t, c) for t, c in system.allocation.items() if t != "D3")
+
+    def s_pair_unreachable(d, allocation):
+        return [NoMotionPlan(robot=team[0], to=d.task(task).origin, task=task,
+                             **{"from": d.robot(team[0]).start})]
+
+    found = closest_solution(domain, system, prop, Refusing(planner, s_pair_unreachable))
+    assert found.solution is None and not found.exact and not found.distance_proven
+    assert any("S itself uses" in c for c in found.caveats)
+    silent = closest_solution(domain, system, prop, Refusing(planner, lambda d, a: []))
+    assert silent.solution is None and not silent.exact
+    assert any("without giving a reason" in c for c in silent.caveats)
