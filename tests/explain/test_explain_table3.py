@@ -29,8 +29,9 @@ def test_wrong_robot_trait_shows_the_wrong_vector(name: str) -> None:
     assert "ambulance([2500, 1, 1, 1]) and" in line or "and ambulance([2500, 1, 1, 1])" in line
     assert f"can work {task}({req})" in line
     assert "(vectors: capacity, stretcher, arm, forklift)" in e.text
-    # with the right D the same foil is infeasible, and says what the ambulance lacks
-    fixed = explain(right, [foil])
+    # with the right D the same question (on its own S) is infeasible: the ambulance lacks a forklift
+    (owner,) = plan(right).allocation[task]
+    fixed = explain(right, [f"{task}: {owner} => ambulance1"])
     assert not fixed.feasible and fixed.foil_solution is None
     assert f"ambulance([2500, 1, 1, 0]) cannot work {task}({req}) (ambulance1): lacks forklift " \
            "(required 1, provided 0)" in fixed.text
