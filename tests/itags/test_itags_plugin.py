@@ -1,0 +1,96 @@
+"""The plugin as the CLI sees it, its options, and the contract checks of cemrs_core.testing."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import pytest
+from pydantic import ValidationError
+
+from cemrs_core import Allocation, PlannerSpec
+from cemrs_core.generate import sar_problem
+from cemrs_core.loader import load_scenario
+from cemrs_core.testing import assert_planner, check_planner, check_solution
+from cemrs_itags import plugin
+from cemrs_itags.motion import MotionPlanner
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.planner import ItagsPlanner
+from cemrs_itags.reference import optimum
+from cemrs_itags.tables import build_tables
+
+
+def test_the_plugin_registers_planner_itags_with_its_options() -> None:
+    [spec] = plugin.cemrs_planners()
+    assert isinstance(spec, PlannerSpec) and spec.name == "itags" and spec.options is ItagsOptions
+    planner = spec.factory(ItagsOptions(), 7)
+    assert isinstance(planner, ItagsPlanner) and planner.seed == 7
+
+
+def test_options_read_strings_and_refuse_unknown_keys() -> None:
+    opts = ItagsOptions.model_validate({"w_apr": "0.7", "node_budget": "50", "time_limit": "2.5"})
+    assert (opts.w_apr, opts.w_nsq, opts.node_budget, opts.time_limit) == (0.7, 0.5, 50, 2.5)
+    with pytest.raises(ValidationError):
+        ItagsOptions.model_validate({"w_aprr": "1"})
+    with pytest.raises(ValidationError):
+        ItagsOptions.model_validate({"node_budget": "0"})
+
+
+@pytest.mark.parametrize("name", [f"sar-{i}" for i in range(1, 7)])
+def test_every_built_in_scenario_keeps_the_contract(name: str) -> None:
+    assert_planner(ItagsPlanner(), load_scenario(name))
+
+
+def test_generated_problems_keep_the_contract() -> None:
+    assert check_planner(ItagsPlanner(), sar_problem(6, 12, seed=4)) == []
+
+
+def test_check_solution_catches_a_broken_schedule() -> None:
+    d = load_scenario("sar-1")
+    s = ItagsPlanner().plan(d)
+    task = next(iter(s.tasks))
+    late = s.model_copy(update={"tasks": {**s.tasks, task: s.tasks[task].model_copy(
+        update={"start": s.tasks[task].start + 5})}})
+    assert any(task in p for p in check_solution(d, late))
+    robot = next(r for r, p in s.robots.items() if p.legs)
+    legs = s.robots[robot].legs
+    short = legs[0].model_copy(update={"length": legs[0].length / 2})
+    bad = s.model_copy(update={"robots": {**s.robots, robot: s.robots[robot].model_copy(
+        update={"legs": [short, *legs[1:]]})}})
+    assert check_solution(d, bad)
+
+
+def test_a_node_budget_of_one_still_returns_a_covering_plan() -> None:
+    d = load_scenario("sar-2")
+    s = ItagsPlanner(ItagsOptions(node_budget=1)).plan(d)
+    assert s.feasible and s.stats["search_limit"] == "nodes" and check_solution(d, s) == []
+
+
+def test_the_reference_optimum_matches_brute_force_over_allocations() -> None:
+    d = sar_problem(3, 3, seed=1)
+    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    ref = optimum(tables, ItagsOptions(), 30.0)
+    assert ref.optimal and ref.schedule is not None
+    planner = ItagsPlanner()
+    names = [r.name for r in d.robots]
+    best = math.inf
+    subsets = [c for k in (1, 2, 3) for c in itertools.combinations(names, k)]
+    for choice in itertools.product(subsets, repeat=len(d.tasks)):
+        s = planner.complete(d, Allocation(dict(zip([t.name for t in d.tasks], choice, strict=True)), d))
+        if s.feasible and s.makespan is not None:
+            best = min(best, s.makespan)
+    assert ref.schedule.makespan == pytest.approx(best, rel=1e-4)
+    assert planner.plan(d).makespan >= best - 1e-6
+
+
+def test_generated_problems_are_deterministic_coverable_and_in_free_space() -> None:
+    d = sar_problem(10, 20, seed=7)
+    assert d == sar_problem(10, 20, seed=7) and d != sar_problem(10, 20, seed=8)
+    assert (len(d.robots), len(d.tasks)) == (10, 20) and d.map.obstacles
+    assert d.unmeetable() == []
+    kinds = {t.kind for t in d.tasks}
+    assert {"large_debris", "small_debris", "setup_camp", "rescue_human", "defuse_bomb"} <= kinds
+    rescues = {t.name for t in d.tasks if t.kind == "rescue_human"}
+    assert rescues == {b for a, b in d.precedence}
+    with pytest.raises(ValueError):
+        sar_problem(2, 5, seed=0)

@@ -1,0 +1,64 @@
+"""The exact scheduler against brute force over every robot's task order."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+
+import pytest
+from itags_support import domain
+
+from cemrs_itags.motion import MotionPlanner
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.scheduler import schedule
+from cemrs_itags.tables import build_tables
+from cemrs_itags.timing import forward_pass
+
+
+def _random_case(seed: int):  # type: ignore[no-untyped-def]
+    rng = random.Random(seed)
+    robots = [(f"r{i}", rng.choice(["slow", "fast"]), (rng.randint(0, 100), rng.randint(0, 100)))
+              for i in range(3)]
+    tasks = []
+    for m in range(5):
+        origin = (rng.randint(0, 100), rng.randint(0, 100))
+        dest = origin if rng.random() < 0.5 else (rng.randint(0, 100), rng.randint(0, 100))
+        tasks.append({"name": f"T{m}", "origin": origin, "destination": dest,
+                      "duration": rng.randint(0, 30)})
+    precedence = [("T0", "T3")] if seed % 2 else [("T1", "T2"), ("T2", "T4")]
+    d = domain(robots=robots, tasks=tasks, precedence=precedence)
+    coalitions = [tuple(sorted(rng.sample(range(3), rng.choice([1, 1, 2])))) for _ in range(5)]
+    return d, coalitions
+
+
+def _brute_force(tables, coalitions, precedence) -> float:  # type: ignore[no-untyped-def]
+    mine = [[m for m, c in enumerate(coalitions) if n in c] for n in range(tables.n_robots)]
+    best = math.inf
+    for routes in itertools.product(*(itertools.permutations(t) for t in mine)):
+        s = forward_pass(tables, coalitions, [list(r) for r in routes], precedence)
+        if s is not None:
+            best = min(best, s.makespan)
+    return best
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_cp_sat_finds_the_best_orders(seed: int) -> None:
+    d, coalitions = _random_case(seed)
+    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    exact = schedule(tables, coalitions, tables.precedence, ItagsOptions(), 0)
+    assert exact.optimal and exact.schedule is not None
+    assert exact.schedule.makespan == pytest.approx(_brute_force(tables, coalitions, tables.precedence),
+                                                    abs=0.01)
+
+
+def test_required_orders_are_kept_and_a_cycle_has_no_schedule() -> None:
+    d, coalitions = _random_case(3)
+    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    extra = [*tables.precedence, (4, 1)]
+    exact = schedule(tables, coalitions, extra, ItagsOptions(), 0)
+    assert exact.schedule is not None
+    assert exact.schedule.finish[4] <= exact.schedule.start[1] + 1e-9
+    assert exact.schedule.makespan == pytest.approx(_brute_force(tables, coalitions, extra), abs=0.01)
+    cyclic = [(0, 1), (1, 0)]
+    assert schedule(tables, coalitions, cyclic, ItagsOptions(), 0).schedule is None
