@@ -54,6 +54,12 @@ def construct(domain: Domain, system: Solution, foils: Sequence[Question],
     if attempt.feasible and attempt.alloc(domain) != application.allocation:
         raise ValueError(f"complete() changed the foil allocation A' {application.allocation!r} "
                          f"into {attempt.alloc(domain)!r}; S' must keep A' exactly as asked")
+    if attempt.feasible:
+        for first, second in application.orders:
+            a, b = attempt.tasks[first], attempt.tasks[second]
+            if a.finish > b.start + EPS:
+                raise ValueError(f"complete() ignored the asked order: {first} finishes at {a.finish:.1f} s, "
+                                 f"after {second} starts at {b.start:.1f} s")
     causes = merge(own, attempt.infeasibility)
     if attempt.feasible and not causes:
         return FoilSolution(application, attempt, attempt, unchanged=unchanged)
