@@ -111,3 +111,8 @@ class MotionPlanner:
         if plan is None or (lo, hi) == (a, b):
             return plan
         return plan.reversed()
+
+
+def clear_cache() -> None:
+    """Forget every roadmap and path of the process (benchmarks measure cold plans with it)."""
+    _GROUND.clear()

@@ -1,0 +1,95 @@
+"""ITAGS benchmark: time, work and makespan gap to the proven optimum, as a table.
+
+Rows: the six built-in scenarios and generated search-and-rescue problems of 4x7, 6x12
+and 10x20 (robots x tasks) with buildings in the way. Every plan is cold: the motion
+cache is emptied first, so ``plan s`` includes building the roadmap and every path.
+``optimum`` is the makespan of the best allocation and schedule found by one CP-SAT
+model over all allocations (``cemrs_itags.reference``) on the same paths, marked ``*``
+when proven optimal; ``gap`` is ITAGS's makespan over it. Targets (2-core machine):
+4x7 planned in <= 0.3 s, 10x20 in <= 10 s, makespan within 5% of the optimum on 4x7.
+
+    python benchmarks/bench_itags.py
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from dataclasses import dataclass
+
+from cemrs_core import Domain
+from cemrs_core.generate import sar_problem
+from cemrs_core.loader import load_scenario
+from cemrs_itags.motion import MotionPlanner, clear_cache
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.planner import ItagsPlanner
+from cemrs_itags.reference import optimum
+from cemrs_itags.tables import build_tables
+
+REFERENCE_SECONDS = {"4x7": 20.0, "6x12": 40.0}  # CP-SAT deterministic seconds; none for 10x20
+
+
+@dataclass
+class Row:
+    name: str
+    size: str
+    seconds: float
+    expanded: int
+    queries: int
+    makespan: float
+    optimum: float | None = None
+    proven: bool = False
+
+    @property
+    def gap(self) -> float | None:
+        return None if self.optimum is None else self.makespan / self.optimum - 1
+
+
+def run(name: str, d: Domain, size: str) -> Row:
+    clear_cache()
+    options = ItagsOptions()
+    s = ItagsPlanner(options, seed=0).plan(d)
+    assert s.feasible and s.makespan is not None, f"{name}: {s.infeasibility}"
+    row = Row(name, size, s.stats["plan_seconds"], s.stats["nodes_expanded"],
+              s.stats["motion_queries"], s.makespan)
+    budget = REFERENCE_SECONDS.get(size)
+    if budget is not None:
+        ref = optimum(build_tables(d, MotionPlanner(d.map, 0, options)), options, budget)
+        if ref.schedule is not None:
+            row.optimum, row.proven = ref.schedule.makespan, ref.optimal
+    return row
+
+
+def main() -> None:
+    cases: list[tuple[str, Domain, str]] = [
+        (f"sar-{i}", load_scenario(f"sar-{i}"), "4x7") for i in range(1, 7)]
+    for robots, tasks, seeds in ((4, 7, range(8)), (6, 12, range(4)), (10, 20, range(3))):
+        cases += [(f"gen-{robots}x{tasks}-s{s}", sar_problem(robots, tasks, s), f"{robots}x{tasks}")
+                  for s in seeds]
+    print(f"{'problem':<18}{'size':>6}{'plan s':>9}{'nodes':>7}{'paths':>7}"
+          f"{'makespan':>11}{'optimum':>11}{'gap':>8}")
+    rows = []
+    clock = time.perf_counter()
+    for name, d, size in cases:
+        r = run(name, d, size)
+        rows.append(r)
+        opt = "-" if r.optimum is None else f"{r.optimum:.1f}{'*' if r.proven else ' '}"
+        gap = "-" if r.gap is None else f"{100 * r.gap:.1f}%"
+        print(f"{r.name:<18}{r.size:>6}{r.seconds:>9.3f}{r.expanded:>7}{r.queries:>7}"
+              f"{r.makespan:>11.1f}{opt:>11}{gap:>8}", flush=True)
+    print()
+    for size in ("4x7", "6x12", "10x20"):
+        mine = [r for r in rows if r.size == size]
+        gaps = [r.gap for r in mine if r.gap is not None]
+        line = (f"{size:>6}: plan s max {max(r.seconds for r in mine):.3f} "
+                f"mean {statistics.mean(r.seconds for r in mine):.3f}")
+        if gaps:
+            within = sum(g <= 0.05 + 1e-12 for g in gaps)
+            line += (f"; gap mean {100 * statistics.mean(gaps):.1f}% max {100 * max(gaps):.1f}%, "
+                     f"{within}/{len(gaps)} within 5%")
+        print(line)
+    print(f"bench took {time.perf_counter() - clock:.0f} s (optimum marked * when proven)")
+
+
+if __name__ == "__main__":
+    main()
