@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from types import TracebackType
 from typing import Any
 
 import jinja2
@@ -69,11 +70,30 @@ class JinjaRenderer:
     def render(self, template: str, **values: Any) -> str:
         try:
             return self._env.get_template(f"{template}.j2").render(**values).rstrip("\n")
-        except jinja2.TemplateNotFound:
-            raise PluginError(f"template pack '{self.name}' has no template '{template}'") from None
+        except jinja2.TemplateNotFound as exc:
+            missing = _stem(exc.name) or template
+            via = f" (included from '{template}')" if missing != template else ""
+            raise PluginError(f"template pack '{self.name}' has no template '{missing}'{via}") from None
         except jinja2.TemplateSyntaxError as exc:
+            where = _stem(exc.name) or template
             raise PluginError(
-                f"template pack '{self.name}', template '{template}' line {exc.lineno}: {exc.message}"
+                f"template pack '{self.name}', template '{where}' line {exc.lineno}: {exc.message}"
             ) from None
         except jinja2.TemplateError as exc:
-            raise PluginError(f"template pack '{self.name}', template '{template}': {exc}") from None
+            where = _failing_template(exc.__traceback__) or template
+            raise PluginError(f"template pack '{self.name}', template '{where}': {exc}") from None
+
+
+def _stem(name: str | None) -> str | None:
+    return name.removesuffix(".j2") if name else None
+
+
+def _failing_template(tb: TracebackType | None) -> str | None:
+    """The innermost template in a rendering traceback (jinja2 maps its frames to .j2 files)."""
+    name = None
+    while tb is not None:
+        filename = tb.tb_frame.f_code.co_filename
+        if filename.endswith(".j2"):
+            name = Path(filename).stem
+        tb = tb.tb_next
+    return name

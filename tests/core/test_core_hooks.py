@@ -81,11 +81,11 @@ def test_inline_explainer_comparator_and_filter_through_the_pipeline(builtins):
         domain = load_scenario("sar-2")
         planner = builtins.planner("itags")
         system = plan(domain, planner, "itags")
-        robot = next(r for r in system.allocation["D3"] if r != "firetruck1")
+        spare = next(r.name for r in domain.robots if r.name not in system.allocation["D1"])
         context = ExplainContext(planner=planner, planner_name="itags",
                                  comparator=builtins.comparator("makespan-only"),
                                  filter=builtins.filter("all"), renderer=builtins.renderer("en"), threshold=0.1)
-        foil = [parse_foil(f"D3: {robot} => firetruck1", domain)]
+        foil = [parse_foil(f"{spare} -> D1", domain)]  # adding a robot keeps D1 covered
         result = explain(domain, system, foil, builtins.explainer("terse"), "terse", context)
         assert [f.kind for f in result.factors] == ["makespan"] and result.factors[0].critical
         assert result.stats["explain_seconds"] > 0

@@ -64,14 +64,12 @@ def test_a_syntax_error_names_pack_template_and_line(tmp_path) -> None:
     assert "template pack 'en', template 'cemrs_explanation' line 2" in line
 
 
-@pytest.mark.xfail(strict=True, reason="cemrs_core/render.py names the entry template, not the included one")
 def test_an_error_in_an_included_part_names_that_part(tmp_path) -> None:
     (tmp_path / "cemrs_schedule.j2").write_text("{{ makespan.no_such_field }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
     assert "template pack 'en', template 'cemrs_schedule'" in line
 
 
-@pytest.mark.xfail(strict=True, reason="cemrs_core/render.py names the entry template, not the missing one")
 def test_a_missing_included_part_is_named(tmp_path) -> None:
     (tmp_path / "cemrs_explanation.j2").write_text('{% include "cemrs_no_such_part.j2" %}\n')
     line = error_line(explain("--template-dir", str(tmp_path)))
