@@ -24,7 +24,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cemrs_itags.fastsched import Coverage, Precedence, list_schedule
+from cemrs_itags.fastsched import Coverage, Precedence, fast_schedule
 from cemrs_itags.tables import Tables
 
 EPS = 1e-9
@@ -45,7 +45,7 @@ class Completer:
         self.default: Coalitions = tuple(() for _ in range(tables.n_tasks))
         empty = [() for _ in range(tables.n_tasks)]
         self.scheduler_calls += 1
-        start = list_schedule(tables, empty, [0.0] * tables.n_tasks, precedence, coverage)
+        start = fast_schedule(tables, empty, [0.0] * tables.n_tasks, precedence, coverage)
         if start is not None:
             self.default = self._improve(tuple(start.coalitions), passes)
 
@@ -59,7 +59,7 @@ class Completer:
         """(makespan, sum of finishes) of the list schedule of the completed allocation."""
         full = [self.complete(m, c) for m, c in enumerate(coalitions)]
         self.scheduler_calls += 1
-        result = list_schedule(self.t, full, [self.duration(m, c) for m, c in enumerate(full)],
+        result = fast_schedule(self.t, full, [self.duration(m, c) for m, c in enumerate(full)],
                                self.prec)
         return None if result is None else (result.makespan, result.flow)
 
@@ -122,6 +122,6 @@ class Completer:
 
     def _plain(self, plan: Coalitions) -> tuple[float, float] | None:
         self.scheduler_calls += 1
-        result = list_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
+        result = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
                                self.prec)
         return None if result is None else (result.makespan, result.flow)

@@ -1,9 +1,12 @@
 """A fast list scheduler, used inside the allocation search (and to hint CP-SAT).
 
-Tasks are placed one at a time: among the tasks whose predecessors are all placed, the
-one its assigned robots can start earliest (their arrivals from where they stand, its
-predecessors' finishes) goes next, ties to the lower task index. Each member then stands
-at the task's destination at its finish.
+Tasks are placed one at a time, each at the earliest time its robots can all be at its
+origin (arriving from where they stand) and its predecessors have finished; each member
+then stands at the task's destination at its finish. Which ready task (all predecessors
+placed) goes next is decided by a rule: ``earliest`` takes the one that can start first,
+``critical`` the one whose start minus its tail (its duration plus the longest chain of
+durations after it in the precedence) is least, ties to the lower task index.
+``fast_schedule`` runs both rules and keeps the better plan.
 
 For a partial allocation (``coverage`` given), a task that its robots do not cover yet
 is completed when it is placed: robots able to reach it that bring a trait still short
@@ -27,10 +30,12 @@ EPS = 1e-9
 
 @dataclass(frozen=True)
 class Precedence:
-    """Successor lists and in-degrees of a precedence relation over the tasks."""
+    """Successor lists, in-degrees and a reverse topological order of a precedence relation
+    (``backward`` is empty when the relation has a cycle)."""
 
     succ: tuple[tuple[int, ...], ...]
     indeg: tuple[int, ...]
+    backward: tuple[int, ...]
 
     @classmethod
     def of(cls, n_tasks: int, pairs: Sequence[tuple[int, int]]) -> Precedence:
@@ -39,7 +44,21 @@ class Precedence:
         for a, b in sorted(set(pairs)):
             succ[a].append(b)
             indeg[b] += 1
-        return cls(tuple(tuple(s) for s in succ), tuple(indeg))
+        left, order = list(indeg), [m for m in range(n_tasks) if indeg[m] == 0]
+        for m in order:
+            for b in succ[m]:
+                left[b] -= 1
+                if left[b] == 0:
+                    order.append(b)
+        backward = tuple(reversed(order)) if len(order) == n_tasks else ()
+        return cls(tuple(tuple(x) for x in succ), tuple(indeg), backward)
+
+    def tails(self, durations: Sequence[float]) -> list[float]:
+        """Per task, its duration plus the longest chain of durations after it."""
+        tail = list(durations)
+        for m in self.backward:
+            tail[m] = durations[m] + max((tail[b] for b in self.succ[m]), default=0.0)
+        return tail
 
 
 @dataclass(frozen=True)
@@ -59,18 +78,36 @@ class FastSchedule:
     coalitions: list[tuple[int, ...]]  # as completed
 
 
-def list_schedule(
+def fast_schedule(
     tables: Tables,
     coalitions: Sequence[Sequence[int]],
     durations: Sequence[float],
     precedence: Precedence,
     coverage: Coverage | None = None,
 ) -> FastSchedule | None:
-    """The list schedule, or None when no valid one exists.
+    """The better (makespan, then sum of finishes) of the two rules' list schedules."""
+    best: FastSchedule | None = None
+    for rule in ("earliest", "critical"):
+        plan = list_schedule(tables, coalitions, durations, precedence, coverage, rule)
+        if plan is not None and (best is None or (plan.makespan, plan.flow) < (best.makespan, best.flow)):
+            best = plan
+    return best
+
+
+def list_schedule(
+    tables: Tables,
+    coalitions: Sequence[Sequence[int]],
+    durations: Sequence[float],
+    precedence: Precedence,
+    coverage: Coverage | None = None,
+    rule: str = "earliest",
+) -> FastSchedule | None:
+    """The list schedule by ``rule``, or None when no valid one exists.
 
     None when a needed path is missing (infinite travel), a task cannot be completed, or
     the precedence has a cycle. ``durations`` holds beta_m of each given coalition.
     """
+    tail = precedence.tails(durations) if rule == "critical" else [0.0] * len(durations)
     start_time, move_time = tables.start_time, tables.move_time
     avail = [0.0] * tables.n_robots
     loc = [-1] * tables.n_robots
@@ -90,7 +127,7 @@ def list_schedule(
     helpers = [None if sh is None else _helpers(coverage, m, done[m], sh)  # type: ignore[arg-type]
                for m, sh in enumerate(short)]
     while ready:
-        best_i, best_s = 0, math.inf
+        best_i, best_s, best_key = 0, math.inf, math.inf
         for i, m in enumerate(ready):
             s = ready_at[m]
             for n in coalitions[m]:
@@ -102,8 +139,9 @@ def list_schedule(
                 t = min((arrival(n, m) for n in extra), default=math.inf)
                 if t > s:
                     s = t
-            if s < best_s or (s == best_s and m < ready[best_i]):
-                best_i, best_s = i, s
+            key = s - tail[m]
+            if key < best_key or (key == best_key and m < ready[best_i]):
+                best_i, best_s, best_key = i, s, key
         m = ready.pop(best_i)
         members = done[m]
         duration = durations[m]

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from ortools.sat.python import cp_model
 
 from cemrs_itags.cpmodel import build_model, routes_of, solver_for
-from cemrs_itags.fastsched import Precedence, list_schedule
+from cemrs_itags.fastsched import Precedence, fast_schedule
 from cemrs_itags.heuristics import lambda_worst
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.tables import Tables
@@ -39,7 +39,7 @@ def schedule(
 ) -> ExactSchedule:
     """The best schedule of ``coalitions`` (each non-empty) under ``precedence``."""
     durations = [tables.task_time(m, c) for m, c in enumerate(coalitions)]
-    hint = list_schedule(tables, coalitions, durations, Precedence.of(tables.n_tasks, precedence))
+    hint = fast_schedule(tables, coalitions, durations, Precedence.of(tables.n_tasks, precedence))
     hinted = None if hint is None else forward_pass(tables, coalitions, hint.routes, precedence)
     members = {(m, n) for m, c in enumerate(coalitions) for n in c}
     member = [[(m, n) in members for n in range(tables.n_robots)] for m in range(tables.n_tasks)]
