@@ -24,7 +24,7 @@ def test_a_requirement_beyond_the_whole_team_is_reported_before_any_search() -> 
     assert not s.feasible and s.makespan is None
     assert s.infeasibility == [TraitDeficit(task="A", trait="cap", required=25, provided=20,
                                             coalition=["t1", "t2", "c1"])]
-    assert s.stats["plan_seconds"] >= 0 and "nodes_expanded" not in s.stats
+    assert s.stats["plan_seconds"] >= 0 and s.stats["nodes_expanded"] == 0
 
 
 def test_the_whole_team_covering_a_task_is_found() -> None:

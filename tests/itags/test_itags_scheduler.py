@@ -9,8 +9,11 @@ import random
 import pytest
 from itags_support import domain
 
+from cemrs_core.generate import sar_problem
+from cemrs_core.testing import check_solution
 from cemrs_itags.motion import MotionPlanner
 from cemrs_itags.options import ItagsOptions
+from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.scheduler import schedule
 from cemrs_itags.tables import build_tables
 from cemrs_itags.timing import forward_pass
@@ -62,3 +65,13 @@ def test_required_orders_are_kept_and_a_cycle_has_no_schedule() -> None:
     assert exact.schedule.makespan == pytest.approx(_brute_force(tables, coalitions, extra), abs=0.01)
     cyclic = [(0, 1), (1, 0)]
     assert schedule(tables, coalitions, cyclic, ItagsOptions(), 0).schedule is None
+
+
+def test_a_scheduler_stopped_by_its_effort_bound_reports_the_gap() -> None:
+    d = sar_problem(10, 20, seed=1)
+    s = ItagsPlanner(ItagsOptions(scheduler_time_limit=1e-6)).plan(d)
+    assert s.feasible and check_solution(d, s) == []
+    assert s.stats["schedule_optimal"] is False and 0 < s.stats["schedule_gap"] < 1
+    full = ItagsPlanner().plan(d)
+    assert full.stats["schedule_optimal"] is True and "schedule_gap" not in full.stats
+    assert full.makespan <= s.makespan + 1e-6

@@ -32,6 +32,8 @@ def map_fingerprint(free_space: FreeSpace) -> str:
     """Names a map by its content (kind and every field), for the process-wide cache."""
     dump = getattr(free_space, "model_dump_json", None)
     text = dump() if callable(dump) else repr(free_space)
+    grid = getattr(free_space, "occupancy", None)  # a grid map: its cells, not only its path
+    text += str(getattr(grid, "digest", ""))
     return hashlib.sha256(f"{type(free_space).__qualname__}:{text}".encode()).hexdigest()
 
 

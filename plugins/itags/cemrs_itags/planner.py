@@ -40,6 +40,7 @@ class ItagsPlanner:
         tables, stats = self._tables(domain)
         empty: list[tuple[int, ...]] = [() for _ in domain.tasks]
         reasons = team_reasons(tables)
+        stats.update(nodes_expanded=0, scheduler_calls=0)
         if reasons:
             return infeasible_solution(tables, empty, reasons, self._done(stats, clock))
         result = AllocationSearch(tables, self.options).run()

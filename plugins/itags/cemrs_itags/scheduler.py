@@ -39,7 +39,8 @@ def schedule(
 ) -> ExactSchedule:
     """The best schedule of ``coalitions`` (each non-empty) under ``precedence``."""
     durations = [tables.task_time(m, c) for m, c in enumerate(coalitions)]
-    hint = fast_schedule(tables, coalitions, durations, Precedence.of(tables.n_tasks, precedence))
+    order = Precedence.of(tables.n_tasks, precedence)
+    hint = fast_schedule(tables, coalitions, durations, order)
     hinted = None if hint is None else forward_pass(tables, coalitions, hint.routes, precedence)
     members = {(m, n) for m, c in enumerate(coalitions) for n in c}
     member = [[(m, n) in members for n in range(tables.n_robots)] for m in range(tables.n_tasks)]
@@ -53,15 +54,20 @@ def schedule(
                 sm.model.add_hint(lit, arc in used)
     solver = solver_for(options.scheduler_time_limit, seed)
     status = solver.solve(sm.model)
+    chain = max(order.tails(durations), default=0.0)  # no schedule beats its longest chain
+    bound = max(solver.best_objective_bound, sm.units(chain))
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         if status == cp_model.INFEASIBLE or hinted is None:
             return ExactSchedule(None, status == cp_model.INFEASIBLE, 0.0)
-        return ExactSchedule(hinted, False, 1.0)
-    exact = forward_pass(tables, coalitions, routes_of(sm, solver), precedence)
-    best = exact
+        return ExactSchedule(hinted, False, _gap(sm.units(hinted.makespan), bound))
+    best = forward_pass(tables, coalitions, routes_of(sm, solver), precedence)
     if best is None or (hinted is not None and hinted.makespan < best.makespan):
         best = hinted
-    optimal = status == cp_model.OPTIMAL
-    objective = solver.objective_value
-    gap = 0.0 if optimal or objective <= 0 else (objective - solver.best_objective_bound) / objective
-    return ExactSchedule(best, optimal, max(0.0, gap))
+    if status == cp_model.OPTIMAL:
+        return ExactSchedule(best, True, 0.0)
+    return ExactSchedule(best, False, _gap(solver.objective_value, bound))
+
+
+def _gap(objective: float, bound: float) -> float:
+    """(objective - bound) / objective, the relative distance to the proven lower bound."""
+    return 0.0 if objective <= 0 else max(0.0, (objective - bound) / objective)
