@@ -14,7 +14,8 @@ time) and is then improved by local search: each task's coalition in turn is rep
 by every other minimal coalition of one or two able robots that covers it, alone or
 together with moving one task of the robots it takes to another of its coalitions,
 keeping the first change that makes the list schedule's makespan (then its sum of finish
-times) drop, until a pass changes nothing or ``passes`` passes are done.
+times) drop, until a pass changes nothing, ``passes`` passes are done or the list
+schedules tried reach ``effort`` per task and robot (a count, so the same on any machine).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ Coalitions = tuple[tuple[int, ...], ...]
 
 class Completer:
     def __init__(self, tables: Tables, coverage: Coverage, precedence: Precedence,
-                 passes: int = 3) -> None:
+                 effort: int, passes: int = 3) -> None:
         self.t = tables
         self.coverage = coverage
         self.prec = precedence
@@ -47,7 +48,8 @@ class Completer:
         self.scheduler_calls += 1
         start = fast_schedule(tables, empty, [0.0] * tables.n_tasks, precedence, coverage)
         if start is not None:
-            self.default = self._improve(tuple(start.coalitions), passes)
+            budget = effort * tables.n_tasks * tables.n_robots
+            self.default = self._improve(tuple(start.coalitions), passes, budget)
 
     def duration(self, m: int, members: tuple[int, ...]) -> float:
         key = (m, members)
@@ -71,9 +73,16 @@ class Completer:
             chosen = list(members)
             short = np.maximum(need - self.Q[chosen].sum(axis=0), 0.0) if chosen else need.copy()
             preferred = [n for n in self.default[m] if n not in chosen]
-            while (short > EPS).any():
+            while not chosen or (short > EPS).any():
                 lacking = short > EPS
-                pool = [n for n in preferred if n not in chosen and (self.Q[n][lacking] > 0).any()]
+                if not lacking.any():  # nothing required: a robot at least
+                    able = sorted(self.coverage.able[m], key=lambda n: (-self.t.speed[n], n))
+                    pool = (preferred or able)[:1]
+                    if not pool:
+                        break
+                else:
+                    pool = [n for n in preferred
+                            if n not in chosen and (self.Q[n][lacking] > 0).any()]
                 if not pool:
                     gains = [(float((np.minimum(short, self.Q[n])[lacking] / need[lacking]).sum()),
                               self.t.speed[n], -n) for n in self.coverage.able[m] if n not in chosen]
@@ -87,7 +96,7 @@ class Completer:
         return self._completed[key]
 
     def _covers(self, m: int, members: tuple[int, ...]) -> bool:
-        return bool((self.Q[list(members)].sum(axis=0) + EPS >= self.Y[m]).all())
+        return bool(members) and bool((self.Q[list(members)].sum(axis=0) + EPS >= self.Y[m]).all())
 
     def _alternatives(self, m: int) -> list[tuple[int, ...]]:
         able = self.coverage.able[m]
@@ -96,9 +105,10 @@ class Completer:
                  if self._covers(m, p) and not any(self._covers(m, (n,)) for n in p)]
         return [*singles, *pairs]
 
-    def _improve(self, plan: Coalitions, passes: int) -> Coalitions:
+    def _improve(self, plan: Coalitions, passes: int, budget: int) -> Coalitions:
         options = [self._alternatives(m) for m in range(self.t.n_tasks)]
         best = self._plain(plan)
+        stop = self.scheduler_calls + budget
         for _ in range(passes):
             changed = False
             for m in range(self.t.n_tasks):
@@ -112,6 +122,8 @@ class Completer:
                         for other in options[k] if other != moved[k]
                     ]
                     for trial in trials:
+                        if self.scheduler_calls >= stop:
+                            return plan
                         value = self._plain(trial)
                         if value is not None and (best is None or value < best):
                             plan, best, changed = trial, value, True

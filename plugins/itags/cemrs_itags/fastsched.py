@@ -179,12 +179,16 @@ def _shortfalls(coverage: Coverage, coalitions: Sequence[tuple[int, ...]]) -> li
         short = list(coverage.required[m])
         for n in members:
             short = [s - q for s, q in zip(short, coverage.traits[n], strict=True)]
-        out.append([max(s, 0.0) for s in short] if any(s > EPS for s in short) else None)
+        lacking = not members or any(s > EPS for s in short)  # a task needs a robot at least
+        out.append([max(s, 0.0) for s in short] if lacking else None)
     return out
 
 
 def _helpers(coverage: Coverage, m: int, members: tuple[int, ...], short: list[float]) -> list[int]:
-    """Robots able to work task m, not in it, that bring a trait it lacks."""
+    """Robots able to work task m, not in it, that bring a trait it lacks (any able robot
+    when it lacks nothing but a first robot)."""
+    if not any(s > EPS for s in short):
+        return [n for n in coverage.able[m] if n not in members]
     return [n for n in coverage.able[m] if n not in members
             and any(s > EPS and q > 0 for s, q in zip(short, coverage.traits[n], strict=True))]
 
@@ -202,7 +206,7 @@ def _complete(
     need = coverage.required[m]
     chosen = list(members)
     start = max([ready_at, *(arrival(n, m) for n in members)])
-    while any(s > EPS for s in short):
+    while not chosen or any(s > EPS for s in short):
         pick: tuple[float, float, int, float] | None = None
         for n in _helpers(coverage, m, tuple(chosen), short):
             gain = sum(min(s, q) / r for s, q, r in zip(short, coverage.traits[n], need, strict=True)

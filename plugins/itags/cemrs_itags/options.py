@@ -18,6 +18,14 @@ class ItagsOptions(BaseModel):
     time_limit: float = Field(
         60.0, gt=0, description="wall-clock seconds for the allocation search"
     )
+    default_plan_effort: int = Field(
+        20,
+        ge=0,
+        description=(
+            "list schedules per task and robot spent improving the default plan that "
+            "completes partial allocations for NSQ"
+        ),
+    )
     scheduler_time_limit: float = Field(
         5.0,
         gt=0,

@@ -2,13 +2,15 @@
 
 A node is an allocation; the root is the empty one and each edge adds one robot to one
 task. A child is generated only when the robot brings some trait the task still lacks
-(so the shortfall drops) and the robot can reach the task. Each child is scored with
+(so the shortfall drops), or is the first robot of a task that requires nothing (a task
+is covered only with a robot), and the robot can reach the task. Each child is scored with
 TETAQ = w_apr * APR + w_nsq * NSQ. Its makespan comes from the list scheduler, which
 completes every task the partial allocation does not cover yet (empty coalitions
 included) with the robots that can arrive first, so NSQ judges a partial allocation by
 the full plan it leads to. The open list pops the lowest score; ties go to the lower sum
 of task finish times, then to the earlier generated node, so the search is
-deterministic. The goal is the first popped node with APR 0 and a valid schedule.
+deterministic. The goal is the first popped node with APR 0, a robot on every task and a
+valid schedule.
 
 The search stops at ``node_budget`` expansions or ``time_limit`` seconds; it then
 returns the best goal node generated so far (lowest score) or, when there is none,
@@ -73,7 +75,7 @@ class AllocationSearch:
             required=tuple(tuple(float(x) for x in row) for row in self.Y),
             able=self.able,
         )
-        self.completer = Completer(tables, self.coverage, self.prec)
+        self.completer = Completer(tables, self.coverage, self.prec, options.default_plan_effort)
         self._counter = 0
 
     def run(self) -> SearchResult:
@@ -110,7 +112,7 @@ class AllocationSearch:
 
     @staticmethod
     def _is_goal(node: _Node) -> bool:
-        return node.apr <= EPS and math.isfinite(node.makespan)
+        return (node.apr <= EPS and all(node.coalitions) and math.isfinite(node.makespan))
 
     def _result(self, found: Coalitions | None, expanded: int, generated: int,
                 limit: str | None) -> SearchResult:
@@ -131,11 +133,11 @@ class AllocationSearch:
         out: list[_Node] = []
         for m in range(self.t.n_tasks):
             lacking = node.shortfall[m] > EPS
-            if not lacking.any():
-                continue
             current = node.coalitions[m]
+            if current and not lacking.any():
+                continue
             for n in self.able[m]:
-                if n in current or not (self.Q[n][lacking] > 0).any():
+                if n in current or (lacking.any() and not (self.Q[n][lacking] > 0).any()):
                     continue
                 members = tuple(sorted((*current, n)))
                 coalitions = node.coalitions[:m] + (members,) + node.coalitions[m + 1:]

@@ -54,6 +54,8 @@ class Tables:
 
     def task_time(self, m: int, members: Sequence[int]) -> float:
         """beta_m = w_m + dist(origin_m, destination_m) / slowest member's speed."""
+        if not members:
+            return self.work[m]
         length = self.task_len[self.coalition_mobility(members)][m]
         if length == 0:
             return self.work[m]
