@@ -87,3 +87,12 @@ def test_the_planner_prefers_the_coalition_that_finishes_first() -> None:
     s = ItagsPlanner().plan(d)
     assert s.allocation == {"T": ["f1"]}
     assert s.makespan == pytest.approx(40 / 2 + 1 + 60 / 2)
+
+
+def test_a_task_that_requires_nothing_still_gets_a_robot() -> None:
+    d = domain(robots=[("s1", "slow", (0, 0)), ("f1", "fast", (50, 0))],
+               tasks=[{"name": "A", "origin": (60, 0), "duration": 2, "requires": {}},
+                      {"name": "B", "origin": (0, 10), "duration": 2}])
+    s = ItagsPlanner().plan(d)
+    assert s.feasible and all(s.allocation.values()) and check_solution(d, s) == []
+    assert s.allocation["A"] == ["f1"]  # 10 m at 2 m/s beats 60 m at 1 m/s
