@@ -7,13 +7,14 @@ from typing import Any
 
 from cemrs_core import Allocation, Leg, RobotPlan, Solution, TaskPlan
 from cemrs_core.solution import Infeasibility
+from cemrs_itags.motion import Mobility
 from cemrs_itags.paths import MotionPlan
 from cemrs_itags.tables import Tables
 from cemrs_itags.timing import Schedule
 
 
-def _plan(tables: Tables, mobility: str, a: tuple[float, float], b: tuple[float, float]) -> MotionPlan:
-    plan = tables.plans[(mobility, a, b)]  # type: ignore[index]
+def _plan(tables: Tables, mobility: Mobility, a: tuple[float, float], b: tuple[float, float]) -> MotionPlan:
+    plan = tables.plans[(mobility, a, b)]
     assert plan is not None, "a schedule only uses paths that exist"
     return plan
 

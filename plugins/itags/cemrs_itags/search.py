@@ -15,7 +15,8 @@ valid schedule.
 The search stops at ``node_budget`` expansions or ``time_limit`` seconds; it then
 returns the best goal node generated so far (lowest score) or, when there is none,
 completes the best popped node (lowest APR, then score) greedily, each step taking the
-child of lowest score; the result says which limit stopped it.
+child of lowest score; the result says which limit stopped it (``exhausted`` when the
+open list ran empty first).
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ class SearchResult:
     nodes_expanded: int
     nodes_generated: int
     scheduler_calls: int
-    limit: str | None  # "nodes" or "time" when the search stopped early
+    limit: str | None  # "nodes", "time" or "exhausted" when no goal was popped
 
 
 class AllocationSearch:
