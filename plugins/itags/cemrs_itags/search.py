@@ -4,10 +4,10 @@ A node is an allocation; the root is the empty one and each edge adds one robot 
 task. A child is generated only when the robot brings some trait the task still lacks
 (so the shortfall drops), or is the first robot of a task that requires nothing (a task
 is covered only with a robot), and the robot can reach the task. Each child is scored with
-TETAQ = w_apr * APR + w_nsq * NSQ. Its makespan comes from the list scheduler, which
-completes every task the partial allocation does not cover yet (empty coalitions
-included) with the robots that can arrive first, so NSQ judges a partial allocation by
-the full plan it leads to. The open list pops the lowest score; ties go to the lower sum
+TETAQ = w_apr * APR + w_nsq * NSQ. Its makespan is the list schedule's of the
+allocation with every task it does not cover yet (empty coalitions included) completed
+by ``completion.Completer``, so NSQ judges a partial allocation by the full plan it
+leads to. The open list pops the lowest score; ties go to the lower sum
 of task finish times, then to the earlier generated node, so the search is
 deterministic. The goal is the first popped node with APR 0, a robot on every task and a
 valid schedule.
