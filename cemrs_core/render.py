@@ -71,7 +71,7 @@ class JinjaRenderer:
         try:
             return self._env.get_template(f"{template}.j2").render(**values).rstrip("\n")
         except jinja2.TemplateNotFound as exc:
-            missing = _stem(exc.name) or template
+            missing = _stem(exc.name if isinstance(exc.name, str) else None) or template
             via = f" (included from '{template}')" if missing != template else ""
             raise PluginError(f"template pack '{self.name}' has no template '{missing}'{via}") from None
         except jinja2.TemplateSyntaxError as exc:
