@@ -10,7 +10,6 @@ from collections.abc import Sequence
 import pytest
 from conftest import TINY
 from explain_support import (
-    SCENARIOS,
     context,
     explain,
     factor,
@@ -165,21 +164,35 @@ def test_a_robot_without_work_in_s_becomes_busy() -> None:
 
 
 def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
-    for name in SCENARIOS:
-        domain = scenario(name)
-        system = plan(domain)
-        for t in domain.tasks:
-            for r in domain.robots:
-                q = f"{r.name} -/-> {t.name}" if r.name in system.allocation[t.name] else f"{r.name} -> {t.name}"
-                e = explain(domain, [q])
-                if e.feasible and e.details["better_than_system"]:
-                    span = factor(e, "makespan")
-                    assert span.foil < span.system
-                    assert (f"User's solution takes {pct(span.change or 0)} less time: {span.system / 60:.2f} "
-                            f"minutes -> {span.foil / 60:.2f} minutes") in e.text
-                    assert "better than the system's solution: the planner's solution is not optimal" in e.text
-                    return
-    raise AssertionError("no single-question foil on the built-in scenarios beats ITAGS")
+    # Coverage-only ITAGS (w_nsq=0) takes the one slow robot that covers the lift at once;
+    # two fast small robots together are much quicker. Built so, the test does not depend
+    # on how close default ITAGS gets to the optimum on any scenario.
+    from explain_support import PLUGINS
+
+    domain = Domain.model_validate({
+        "traits": ["capacity"], "map": {"bounds": [0, 0, 1000, 1000]},
+        "robot_types": {"crane": {"speed": 1, "traits": {"capacity": 10}},
+                        "van": {"speed": 10, "traits": {"capacity": 5}}},
+        "robots": [{"name": "crane1", "type": "crane", "start": [0, 0]},
+                   {"name": "van1", "type": "van", "start": [10, 0]},
+                   {"name": "van2", "type": "van", "start": [20, 0]}],
+        "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
+                   "requires": {"capacity": 10}}],
+    })
+    planner = PLUGINS.planner("itags", {"w_apr": "1", "w_nsq": "0"})
+    base = context()
+    ctx = type(base)(planner=planner, planner_name="itags", comparator=base.comparator, filter=base.filter,
+                     renderer=base.renderer, threshold=base.threshold)
+    system = pipeline.plan(domain, planner, "itags")
+    assert system.allocation["L1"] == ["crane1"]
+    questions = [parse_foil(q, domain) for q in ("crane1 -/-> L1", "van1 -> L1", "van2 -> L1")]
+    e = pipeline.explain(domain, system, questions, PLUGINS.explainer("cemrs"), "cemrs", ctx)
+    assert e.feasible and e.details["better_than_system"]
+    span = factor(e, "makespan")
+    assert span.foil < span.system
+    assert (f"User's solution takes {pct(span.change or 0)} less time: {span.system / 60:.2f} "
+            f"minutes -> {span.foil / 60:.2f} minutes") in e.text
+    assert "better than the system's solution: the planner's solution is not optimal" in e.text
 
 
 def test_an_order_foil_can_be_equivalent_within_z() -> None:
