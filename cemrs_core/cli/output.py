@@ -64,7 +64,7 @@ def plan_text(domain: Domain, solution: Solution) -> str:
         return "\n".join(lines)
     assert solution.makespan is not None
     lines.append("")
-    width = max(len(t) for t in solution.tasks) if solution.tasks else 4
+    width = max([4, *(len(t) for t in solution.tasks)])
     lines.append(f"{'task':<{width}}  {'coalition':<32} {'start':>6} {'finish':>6} {'min':>6}")
     for task, tp in sorted(solution.tasks.items(), key=lambda kv: (kv[1].start, kv[0])):
         team = ", ".join(solution.allocation[task])
