@@ -138,14 +138,18 @@ def scenario_data(domain: Domain, base_dir: str | Path | None = None) -> dict[st
     return data
 
 
+def scenario_yaml(domain: Domain, base_dir: Path | None = None) -> str:
+    """Format 1 as YAML text, flow style for short lists so points stay on one line."""
+    return yaml.safe_dump(scenario_data(domain, base_dir), sort_keys=False, default_flow_style=None, width=100)
+
+
 def save_scenario(domain: Domain, path: str | Path) -> None:
     """Write format 1 back (YAML, or JSON for a .json path)."""
     path = Path(path)
-    data = scenario_data(domain, path.parent)
     if path.suffix.lower() == ".json":
-        text = json.dumps(data, indent=2) + "\n"
+        text = json.dumps(scenario_data(domain, path.parent), indent=2) + "\n"
     else:
-        text = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+        text = scenario_yaml(domain, path.parent)
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text, encoding="utf-8")
     tmp.replace(path)  # never leave a half-written scenario behind

@@ -12,7 +12,7 @@ from cemrs_core.cli.output import dumps, explain_json, plan_json, plan_text
 from cemrs_core.cli.settings import Settings, absorb, global_options, parse_pairs
 from cemrs_core.errors import FoilError
 from cemrs_core.foil import parse_foil
-from cemrs_core.loader import builtin_names, load_scenario, save_scenario
+from cemrs_core.loader import builtin_names, load_scenario, save_scenario, scenario_yaml
 from cemrs_core.plugins import KINDS, Plugins
 from cemrs_core.protocols import ExplainContext
 from cemrs_core.sources import open_scenario
@@ -131,14 +131,11 @@ def import_itags_cmd(ctx: click.Context, problem: Path, output: Path | None, map
     options: dict[str, Any] = {"map": map_, "traits": traits.split(",") if traits else None, "renames": []}
     with pipeline.guard("scenario reader", reader.name):
         domain = reader.read(problem, options)
-    for old, new in options.get("renames", []):
-        click.echo(f"task {old} -> {new}", err=True)
+    # The reader's notes: renamed tasks, moved points, tasks left out, the map it used.
+    for line in options.get("notes") or [f"task {old} -> {new}" for old, new in options.get("renames", [])]:
+        click.echo(f"cemrs: {line}", err=True)
     if output is None:
-        import yaml
-
-        from cemrs_core.loader import scenario_data
-
-        click.echo(yaml.safe_dump(scenario_data(domain), sort_keys=False, default_flow_style=None, width=100), nl=False)
+        click.echo(scenario_yaml(domain), nl=False)
     else:
         if output.exists():
             click.echo(f"cemrs: overwriting {output}", err=True)

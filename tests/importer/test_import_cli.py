@@ -27,7 +27,7 @@ def test_import_writes_a_scenario_that_loads_back_the_same(tmp_path: Path, cli: 
     out.parent.mkdir()
     proc = cli("import-itags", str(path), "-o", str(out), "--traits", "aerial,speed,payload")
     assert proc.returncode == 0, proc.stderr
-    assert "task lift -> lift_1" in proc.stderr and "task lift -> lift_2" in proc.stderr
+    assert "tasks[0] lift -> lift_1" in proc.stderr and "tasks[2] lift -> lift_2" in proc.stderr
     saved = yaml.safe_load(out.read_text())
     assert saved["format"] == 1 and saved["traits"] == ["aerial", "speed", "payload"]
     assert saved["robot_types"]["Drone"]["aerial"] is True
