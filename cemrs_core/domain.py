@@ -23,6 +23,15 @@ __all__ = ["Domain", "Map", "Obstacle", "PolygonObstacle", "RectObstacle", "Robo
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
 
 
+def _amounts(values: dict[str, float], what: str) -> dict[str, float]:
+    """Trait amounts and requirements: finite and >= 0."""
+    for k, x in values.items():
+        _finite(x, f"{what} {k}")
+        if x < 0:
+            raise ValueError(f"{what} {k} must be >= 0, got {x}")
+    return values
+
+
 class RobotType(_Model):
     speed: float
     traits: dict[str, float] = Field(default_factory=dict)
@@ -39,11 +48,7 @@ class RobotType(_Model):
     @field_validator("traits")
     @classmethod
     def _traits(cls, v: dict[str, float]) -> dict[str, float]:
-        for k, x in v.items():
-            _finite(x, f"trait {k}")
-            if x < 0:
-                raise ValueError(f"trait {k} must be >= 0, got {x}")
-        return v
+        return _amounts(v, "trait")
 
 
 class Robot(_Model):
@@ -63,11 +68,7 @@ class Task(_Model):
     @field_validator("requires")
     @classmethod
     def _requires(cls, v: dict[str, float]) -> dict[str, float]:
-        for k, x in v.items():
-            _finite(x, f"requirement {k}")
-            if x < 0:
-                raise ValueError(f"requirement {k} must be >= 0, got {x}")
-        return v
+        return _amounts(v, "requirement")
 
     @property
     def end(self) -> tuple[float, float]:
