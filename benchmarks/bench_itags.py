@@ -7,6 +7,9 @@ cache is emptied first, so ``plan s`` includes building the roadmap and every pa
 model over all allocations (``cemrs_itags.reference``) on the same paths, marked ``*``
 when proven optimal; ``gap`` is ITAGS's makespan over it. Targets (2-core machine):
 4x7 planned in <= 0.3 s, 10x20 in <= 10 s, makespan within 5% of the optimum on 4x7.
+Row ``sar-1-walled``: sar-1 with task B1 walled in by a closed ring of thin walls and a
+drone added (only the drone can do B1; the ground robots' queries to B1 must be decided
+unreachable at once, not by OMPL time-outs).
 
     python benchmarks/bench_itags.py
 """
@@ -26,7 +29,7 @@ from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.reference import optimum
 from cemrs_itags.tables import build_tables
 
-REFERENCE_SECONDS = {"4x7": 20.0, "6x12": 40.0}  # CP-SAT deterministic seconds; none for 10x20
+REFERENCE_SECONDS = {"4x7": 20.0, "5x7w": 20.0, "6x12": 40.0}  # CP-SAT deterministic seconds; none for 10x20
 
 
 @dataclass
@@ -43,6 +46,18 @@ class Row:
     @property
     def gap(self) -> float | None:
         return None if self.optimum is None else self.makespan / self.optimum - 1
+
+
+def walled_sar1() -> Domain:
+    """sar-1 with B1 inside a closed ring of 10 m walls, plus an aerial drone with an arm."""
+    data = load_scenario("sar-1").model_dump()
+    x, y, r, t = 766.0, 1127.0, 40.0, 10.0
+    ring = [{"rect": (x - r, y - r, 2 * r, t)}, {"rect": (x - r, y + r - t, 2 * r, t)},
+            {"rect": (x - r, y - r, t, 2 * r)}, {"rect": (x + r - t, y - r, t, 2 * r)}]
+    data["map"]["obstacles"] = [*data["map"]["obstacles"], *ring]
+    data["robot_types"]["drone"] = {"speed": 10.0, "traits": {"arm": 1.0}, "aerial": True}
+    data["robots"].append({"name": "drone1", "type": "drone", "start": (2700.0, 1900.0)})
+    return Domain.model_validate(data)
 
 
 def run(name: str, d: Domain, size: str) -> Row:
@@ -63,6 +78,7 @@ def run(name: str, d: Domain, size: str) -> Row:
 def main() -> None:
     cases: list[tuple[str, Domain, str]] = [
         (f"sar-{i}", load_scenario(f"sar-{i}"), "4x7") for i in range(1, 7)]
+    cases.append(("sar-1-walled", walled_sar1(), "5x7w"))
     for robots, tasks, seeds in ((4, 7, range(8)), (6, 12, range(4)), (10, 20, range(3))):
         cases += [(f"gen-{robots}x{tasks}-s{s}", sar_problem(robots, tasks, s), f"{robots}x{tasks}")
                   for s in seeds]
@@ -78,7 +94,7 @@ def main() -> None:
         print(f"{r.name:<18}{r.size:>6}{r.seconds:>9.3f}{r.expanded:>7}{r.queries:>7}"
               f"{r.makespan:>11.1f}{opt:>11}{gap:>8}", flush=True)
     print()
-    for size in ("4x7", "6x12", "10x20"):
+    for size in ("4x7", "5x7w", "6x12", "10x20"):
         mine = [r for r in rows if r.size == size]
         gaps = [r.gap for r in mine if r.gap is not None]
         line = (f"{size:>6}: plan s max {max(r.seconds for r in mine):.3f} "

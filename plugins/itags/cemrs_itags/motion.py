@@ -20,7 +20,7 @@ from typing import Literal
 from cemrs_itags.ompl_space import FreeSpace, SpaceInformation, derive_seed
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.paths import MotionPlan, tighten
-from cemrs_itags.reach import FreeSpaceComponents
+from cemrs_itags.reach import FreeSpaceComponents, Reachability
 from cemrs_itags.roadmap import Roadmap
 from cemrs_itags.rrt import rrt_connect
 
@@ -47,7 +47,7 @@ class _GroundPlanner:
     answers: dict[tuple[XY, XY], MotionPlan | None] = field(default_factory=dict)
     _space: SpaceInformation | None = None
     _roadmap: Roadmap | None = None
-    _components: FreeSpaceComponents | None = None
+    _reach: Reachability | None = None
 
     def answer(self, a: XY, b: XY) -> MotionPlan | None:
         """For a < b: the path from a to b, or None."""
@@ -64,16 +64,20 @@ class _GroundPlanner:
         route = self._roadmap.route(a, b)
         if route is not None:
             return MotionPlan.through(tighten(route, fs.segment_free))
-        if self._components is None:
-            self._components = FreeSpaceComponents(
-                fs.bounds, fs.is_free, fs.segment_free, self.options.raster_cells
-            )
-        if self._components.separated(a, b):
+        if self._reach is None:
+            grid = getattr(fs, "occupancy", None)  # a grid map: its own cells
+            self._reach = Reachability(FreeSpaceComponents(
+                fs.bounds, fs.is_free, fs.segment_free, self.options.raster_cells, grid))
+        known = self._reach.decide(a, b)
+        if known is False:
             return None
         points = rrt_connect(
             self._space, fs, a, b, self.seed,
             self.options.motion_time_limit, self.options.motion_restarts,
         )
+        if points is None and known:  # the raster joins them: its own path
+            points = self._reach.components.path(a, b)
+        self._reach.record(a, b, points is not None)
         return None if points is None else MotionPlan.through(tighten(points, fs.segment_free))
 
 
