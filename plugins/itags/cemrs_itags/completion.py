@@ -16,6 +16,10 @@ together with moving one task of the robots it takes to another of its coalition
 keeping the first change that makes the list schedule's makespan (then its sum of finish
 times) drop, until a pass changes nothing, ``passes`` passes are done or the list
 schedules tried reach ``effort`` per task and robot (a count, so the same on any machine).
+Then, with ``solver_seconds`` > 0, CP-SAT gets the whole allocation problem (the model of
+``reference``) hinted with that plan; its allocation, with members a task can do without
+dropped, replaces the plan when its list schedule is shorter, and list schedules from then
+on may also follow the orders of CP-SAT's schedule (``fastsched``, rule ``given``).
 """
 
 from __future__ import annotations
@@ -26,7 +30,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from cemrs_itags.fastsched import Coverage, Precedence, fast_schedule
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.reference import optimum
 from cemrs_itags.tables import Tables
+from cemrs_itags.timing import forward_pass
 
 EPS = 1e-9
 Coalitions = tuple[tuple[int, ...], ...]
@@ -34,7 +41,8 @@ Coalitions = tuple[tuple[int, ...], ...]
 
 class Completer:
     def __init__(self, tables: Tables, coverage: Coverage, precedence: Precedence,
-                 effort: int, passes: int = 3) -> None:
+                 effort: int, passes: int = 3, solver_seconds: float = 0.0,
+                 options: ItagsOptions | None = None, seed: int = 0) -> None:
         self.t = tables
         self.coverage = coverage
         self.prec = precedence
@@ -43,6 +51,7 @@ class Completer:
         self._durations: dict[tuple[int, tuple[int, ...]], float] = {}
         self._completed: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
         self.scheduler_calls = 0
+        self.priority: list[float] | None = None  # the solver's starts, when its plan is kept
         self.default: Coalitions = tuple(() for _ in range(tables.n_tasks))
         empty = [() for _ in range(tables.n_tasks)]
         self.scheduler_calls += 1
@@ -50,6 +59,9 @@ class Completer:
         if start is not None:
             budget = effort * tables.n_tasks * tables.n_robots
             self.default = self._improve(tuple(start.coalitions), passes, budget)
+            if solver_seconds > 0:
+                self.default = self._solved(self.default, solver_seconds,
+                                            options or ItagsOptions(), seed)
 
     def duration(self, m: int, members: tuple[int, ...]) -> float:
         key = (m, members)
@@ -62,7 +74,7 @@ class Completer:
         full = [self.complete(m, c) for m, c in enumerate(coalitions)]
         self.scheduler_calls += 1
         result = fast_schedule(self.t, full, [self.duration(m, c) for m, c in enumerate(full)],
-                               self.prec)
+                               self.prec, priority=self.priority)
         return None if result is None else (result.makespan, result.flow)
 
     def complete(self, m: int, members: tuple[int, ...]) -> tuple[int, ...]:
@@ -132,8 +144,42 @@ class Completer:
                 break
         return plan
 
+    def _solved(self, plan: Coalitions, seconds: float, options: ItagsOptions,
+                seed: int) -> Coalitions:
+        """The better (by the list schedule) of ``plan`` and the allocation CP-SAT finds
+        over all allocations within ``seconds`` deterministic seconds, hinted with it."""
+        mine = self._plain(plan)
+        listed = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
+                               self.prec)
+        hint = None if listed is None else forward_pass(self.t, plan, listed.routes,
+                                                        self.t.precedence)
+        ref = optimum(self.t, options, seconds, seed, hint)
+        if ref.coalitions is None or ref.schedule is None or any(not c for c in ref.coalitions):
+            return plan
+        solved = tuple(tuple(c) for c in ref.coalitions)
+        best, value, kept = plan, mine, self.priority
+        self.priority = list(ref.schedule.start)  # list schedules may follow its orders
+        for trial in (self._lean(solved), solved):  # CP-SAT may add members it does not need
+            got = self._plain(trial)
+            if got is not None and (value is None or got < value):
+                best, value, kept = trial, got, self.priority
+        self.priority = kept
+        return best
+
+    def _lean(self, plan: Coalitions) -> Coalitions:
+        """``plan`` with every member a task can do without dropped (slowest first)."""
+        out = []
+        for m, members in enumerate(plan):
+            keep = list(members)
+            for n in sorted(members, key=lambda n: (self.t.speed[n], -n)):
+                rest = tuple(k for k in keep if k != n)
+                if self._covers(m, rest):
+                    keep = list(rest)
+            out.append(tuple(keep))
+        return tuple(out)
+
     def _plain(self, plan: Coalitions) -> tuple[float, float] | None:
         self.scheduler_calls += 1
         result = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
-                               self.prec)
+                               self.prec, priority=self.priority)
         return None if result is None else (result.makespan, result.flow)

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from ortools.sat.python import cp_model
 
 from cemrs_itags.tables import Tables
+from cemrs_itags.timing import Schedule
 
 Membership = bool | cp_model.IntVar
 TRAIT_SCALE = 10**6  # traits and requirements become integers of 1e-6
@@ -160,6 +161,16 @@ def routes_of(sm: ScheduleModel, solver: cp_model.CpSolver) -> list[list[int]]:
             here = nxt[here]
         routes.append(route)
     return routes
+
+
+def add_schedule_hint(sm: ScheduleModel, schedule: Schedule) -> None:
+    """Give CP-SAT ``schedule`` (its starts and each robot's order) as a first solution."""
+    for m, s in enumerate(schedule.start):
+        sm.model.add_hint(sm.start[m], sm.units(s))
+    for n, arcs in enumerate(sm.arcs):
+        used = set(zip([-1, *schedule.routes[n]], [*schedule.routes[n], -1], strict=True))
+        for arc, lit in arcs.items():
+            sm.model.add_hint(lit, arc in used)
 
 
 def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:

@@ -5,8 +5,10 @@ origin (arriving from where they stand) and its predecessors have finished; each
 then stands at the task's destination at its finish. Which ready task (all predecessors
 placed) goes next is decided by a rule: ``earliest`` takes the one that can start first,
 ``critical`` the one whose start minus its tail (its duration plus the longest chain of
-durations after it in the precedence) is least, ties to the lower task index.
-``fast_schedule`` runs both rules and keeps the better plan.
+durations after it in the precedence) is least, ``given`` the one of least ``priority``
+(the start times of a schedule found before, so that schedule's orders are followed),
+ties to the lower task index. ``fast_schedule`` runs the rules (``given`` only when a
+priority is passed) and keeps the best plan.
 
 For a partial allocation (``coverage`` given), a task that its robots do not cover yet
 is completed when it is placed: robots able to reach it that bring a trait still short
@@ -84,11 +86,13 @@ def fast_schedule(
     durations: Sequence[float],
     precedence: Precedence,
     coverage: Coverage | None = None,
+    priority: Sequence[float] | None = None,
 ) -> FastSchedule | None:
-    """The better (makespan, then sum of finishes) of the two rules' list schedules."""
+    """The best (makespan, then sum of finishes) of the rules' list schedules."""
     best: FastSchedule | None = None
-    for rule in ("earliest", "critical"):
-        plan = list_schedule(tables, coalitions, durations, precedence, coverage, rule)
+    rules = ("earliest", "critical") if priority is None else ("earliest", "critical", "given")
+    for rule in rules:
+        plan = list_schedule(tables, coalitions, durations, precedence, coverage, rule, priority)
         if plan is not None and (best is None or (plan.makespan, plan.flow) < (best.makespan, best.flow)):
             best = plan
     return best
@@ -101,6 +105,7 @@ def list_schedule(
     precedence: Precedence,
     coverage: Coverage | None = None,
     rule: str = "earliest",
+    priority: Sequence[float] | None = None,
 ) -> FastSchedule | None:
     """The list schedule by ``rule``, or None when no valid one exists.
 
@@ -108,6 +113,7 @@ def list_schedule(
     the precedence has a cycle. ``durations`` holds beta_m of each given coalition.
     """
     tail = precedence.tails(durations) if rule == "critical" else [0.0] * len(durations)
+    given = rule == "given" and priority is not None
     start_time, move_time = tables.start_time, tables.move_time
     avail = [0.0] * tables.n_robots
     loc = [-1] * tables.n_robots
@@ -139,7 +145,7 @@ def list_schedule(
                 t = min((arrival(n, m) for n in extra), default=math.inf)
                 if t > s:
                     s = t
-            key = s - tail[m]
+            key = priority[m] if given else s - tail[m]  # type: ignore[index]
             if key < best_key or (key == best_key and m < ready[best_i]):
                 best_i, best_s, best_key = i, s, key
         m = ready.pop(best_i)

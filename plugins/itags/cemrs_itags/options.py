@@ -15,6 +15,15 @@ class ItagsOptions(BaseModel):
     node_budget: int = Field(
         20000, gt=0, description="most search nodes to expand before giving up the search"
     )
+    goal_nodes: int = Field(
+        0,
+        ge=0,
+        description=(
+            "opt-in: after the first goal is popped, expand up to this many more nodes, "
+            "shortest planned makespan first, and return the goal of least makespan found "
+            "(0: plain ITAGS, the first goal)"
+        ),
+    )
     time_limit: float = Field(
         60.0, gt=0, description="wall-clock seconds for the allocation search"
     )
@@ -24,6 +33,15 @@ class ItagsOptions(BaseModel):
         description=(
             "list schedules per task and robot spent improving the default plan that "
             "completes partial allocations for NSQ"
+        ),
+    )
+    default_plan_solver: float = Field(
+        0.1,
+        ge=0,
+        description=(
+            "CP-SAT effort (deterministic seconds) spent on the default plan: the best "
+            "allocation it finds over all allocations, hinted with the local-search plan, "
+            "replaces that plan when its list schedule is better (0: local search only)"
         ),
     )
     scheduler_time_limit: float = Field(

@@ -43,7 +43,7 @@ class ItagsPlanner:
         stats.update(nodes_expanded=0, scheduler_calls=0)
         if reasons:
             return infeasible_solution(tables, empty, reasons, self._done(stats, clock))
-        result = AllocationSearch(tables, self.options).run()
+        result = AllocationSearch(tables, self.options, self.seed).run()
         stats.update(nodes_expanded=result.nodes_expanded, nodes_generated=result.nodes_generated,
                      scheduler_calls=result.scheduler_calls)
         if result.limit is not None:

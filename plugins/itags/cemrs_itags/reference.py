@@ -14,7 +14,14 @@ from dataclasses import dataclass
 
 from ortools.sat.python import cp_model
 
-from cemrs_itags.cpmodel import TRAIT_SCALE, Membership, build_model, routes_of, solver_for
+from cemrs_itags.cpmodel import (
+    TRAIT_SCALE,
+    Membership,
+    add_schedule_hint,
+    build_model,
+    routes_of,
+    solver_for,
+)
 from cemrs_itags.heuristics import lambda_worst
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.tables import Tables
@@ -29,8 +36,12 @@ class Reference:
     bound: float  # seconds: no allocation has a smaller makespan
 
 
-def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float, seed: int = 0) -> Reference:
-    """The makespan-optimal allocation and schedule (or the best found and a bound)."""
+def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float, seed: int = 0,
+            hint: Schedule | None = None) -> Reference:
+    """The makespan-optimal allocation and schedule (or the best found and a bound).
+
+    ``hint``, a valid schedule of some full allocation, is given to CP-SAT as its first
+    solution (its coalitions, starts and robot orders)."""
     model = cp_model.CpModel()
     member: list[list[Membership]] = [
         [model.new_bool_var(f"x{m},{n}") if tables.can_work(n, m) else False
@@ -49,6 +60,12 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
             terms = [int(round(q[n, u] * TRAIT_SCALE)) * x for n, x in enumerate(row)
                      if not isinstance(x, bool) and q[n, u] > 0]
             model.add(sum(terms) >= need)
+    if hint is not None:
+        for m, row in enumerate(member):
+            for n, x in enumerate(row):
+                if not isinstance(x, bool):
+                    model.add_hint(x, m in hint.routes[n])
+        add_schedule_hint(sm, hint)
     solver = solver_for(deterministic_seconds, seed)
     status = solver.solve(model)
     bound = solver.best_objective_bound * options.scheduler_resolution

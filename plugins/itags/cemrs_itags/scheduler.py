@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from ortools.sat.python import cp_model
 
-from cemrs_itags.cpmodel import build_model, routes_of, solver_for
+from cemrs_itags.cpmodel import add_schedule_hint, build_model, routes_of, solver_for
 from cemrs_itags.fastsched import Precedence, fast_schedule
 from cemrs_itags.heuristics import lambda_worst
 from cemrs_itags.options import ItagsOptions
@@ -46,12 +46,7 @@ def schedule(
     member = [[(m, n) in members for n in range(tables.n_robots)] for m in range(tables.n_tasks)]
     sm = build_model(tables, member, precedence, options.scheduler_resolution, lambda_worst(tables))
     if hinted is not None:
-        for m, s in enumerate(hinted.start):
-            sm.model.add_hint(sm.start[m], sm.units(s))
-        for n, arcs in enumerate(sm.arcs):
-            used = set(zip([-1, *hinted.routes[n]], [*hinted.routes[n], -1], strict=True))
-            for arc, lit in arcs.items():
-                sm.model.add_hint(lit, arc in used)
+        add_schedule_hint(sm, hinted)
     solver = solver_for(options.scheduler_time_limit, seed)
     status = solver.solve(sm.model)
     chain = max(order.tails(durations), default=0.0)  # no schedule beats its longest chain

@@ -10,7 +10,8 @@ by ``completion.Completer``, so NSQ judges a partial allocation by the full plan
 leads to. The open list pops the lowest score; ties go to the lower sum
 of task finish times, then to the earlier generated node, so the search is
 deterministic. The goal is the first popped node with APR 0, a robot on every task and a
-valid schedule.
+valid schedule. Opt-in (``goal_nodes`` > 0): the search then goes on for that many more
+expansions, shortest completed makespan first, and returns the shortest goal it met.
 
 The search stops at ``node_budget`` expansions or ``time_limit`` seconds; it then
 returns the best goal node generated so far (lowest score) or, when there is none,
@@ -60,8 +61,13 @@ class SearchResult:
     limit: str | None  # "nodes", "time" or "exhausted" when no goal was popped
 
 
+def _better_goal(a: _Node, b: _Node) -> bool:
+    """Goal a beats goal b: a shorter list-schedule makespan, then a lower sum of finishes."""
+    return (a.makespan, a.flow) < (b.makespan, b.flow)
+
+
 class AllocationSearch:
-    def __init__(self, tables: Tables, options: ItagsOptions) -> None:
+    def __init__(self, tables: Tables, options: ItagsOptions, seed: int = 0) -> None:
         self.t = tables
         self.opts = options
         domain = tables.domain
@@ -76,7 +82,9 @@ class AllocationSearch:
             required=tuple(tuple(float(x) for x in row) for row in self.Y),
             able=self.able,
         )
-        self.completer = Completer(tables, self.coverage, self.prec, options.default_plan_effort)
+        self.completer = Completer(tables, self.coverage, self.prec, options.default_plan_effort,
+                                   solver_seconds=options.default_plan_solver, options=options,
+                                   seed=seed)
         self._counter = 0
 
     def run(self) -> SearchResult:
@@ -97,6 +105,9 @@ class AllocationSearch:
                 break
             _, _, node = heapq.heappop(heap)
             if self._is_goal(node):
+                if self.opts.goal_nodes > 0:
+                    node, more = self._refine(node, heap, seen, deadline)
+                    expanded += more
                 return self._result(node.coalitions, expanded, len(seen), None)
             expanded += 1
             if (node.apr, node.score) < (best_popped.apr, best_popped.score):
@@ -110,6 +121,32 @@ class AllocationSearch:
                 heapq.heappush(heap, (child.key(), self._tick(), child))
         found = best_goal.coalitions if best_goal is not None else self._complete_greedily(best_popped)
         return self._result(found, expanded, len(seen), limit or "exhausted")
+
+    def _refine(self, goal: _Node, heap: list[tuple[tuple[float, float], int, _Node]],
+                seen: set[Coalitions], deadline: float) -> tuple[_Node, int]:
+        """The opt-in phase after the first goal (``goal_nodes`` > 0): the open nodes are
+        re-ordered by their makespan (that of the plan they complete to, then the sum of
+        finishes), nodes not shorter than the best goal are dropped, and up to
+        ``goal_nodes`` more are expanded; the goal of least makespan wins."""
+        best = goal
+        ordered = [((n.makespan, n.apr, n.flow), tick, n) for _, tick, n in heap]
+        heapq.heapify(ordered)
+        expanded = 0
+        while ordered and expanded < self.opts.goal_nodes and time.perf_counter() <= deadline:
+            _, _, node = heapq.heappop(ordered)
+            if not _better_goal(node, best):
+                continue
+            if self._is_goal(node):
+                best = node
+                continue
+            expanded += 1
+            for child in self._children(node):
+                if child.coalitions in seen or math.isinf(child.score):
+                    continue
+                seen.add(child.coalitions)
+                if _better_goal(child, best):
+                    heapq.heappush(ordered, ((child.makespan, child.apr, child.flow), self._tick(), child))
+        return best, expanded
 
     @staticmethod
     def _is_goal(node: _Node) -> bool:

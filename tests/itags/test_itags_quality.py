@@ -1,0 +1,54 @@
+"""Plan quality: the default plan behind NSQ, and the opt-in search past the first goal."""
+
+from __future__ import annotations
+
+import pytest
+
+from cemrs_core.generate import sar_problem
+from cemrs_core.loader import load_scenario
+from cemrs_core.testing import check_solution
+from cemrs_itags.completion import Completer
+from cemrs_itags.motion import MotionPlanner
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.planner import ItagsPlanner
+from cemrs_itags.reference import optimum
+from cemrs_itags.search import AllocationSearch
+from cemrs_itags.tables import build_tables
+
+
+def test_plain_itags_is_the_default_and_stops_at_the_first_goal() -> None:
+    assert ItagsOptions().goal_nodes == 0
+    assert (ItagsOptions().w_apr, ItagsOptions().w_nsq) == (0.5, 0.5)
+    d = load_scenario("sar-5")
+    plain = ItagsPlanner().plan(d)
+    # TETAQ's APR counts raw capacity, so the greedy search sends the dump truck to the
+    # camp; the first goal popped is returned as it is.
+    assert plain.allocation["C1"] == ["dumptruck1", "firetruck1"]
+
+
+@pytest.mark.parametrize("name", ["sar-2", "sar-5"])
+def test_searching_past_the_first_goal_finds_the_shorter_plan(name: str) -> None:
+    d = load_scenario(name)
+    plain = ItagsPlanner().plan(d)
+    better = ItagsPlanner(ItagsOptions(goal_nodes=50)).plan(d)
+    assert better.feasible and check_solution(d, better) == []
+    assert plain.makespan is not None and better.makespan is not None
+    assert better.makespan < plain.makespan
+    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    best = optimum(tables, ItagsOptions(), 20.0)
+    assert best.optimal and best.schedule is not None
+    assert better.makespan <= best.schedule.makespan * 1.05
+    assert better.stats["nodes_expanded"] > plain.stats["nodes_expanded"]
+
+
+def test_the_solver_default_plan_is_never_worse_than_local_search_alone() -> None:
+    for d in (load_scenario("sar-3"), sar_problem(4, 7, 6), sar_problem(6, 12, 1)):
+        tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+        search = AllocationSearch(tables, ItagsOptions())
+        local = Completer(tables, search.coverage, search.prec, 20)
+        solved = search.completer
+        assert all(solved.default) and all(local.default)
+        a, b = solved.evaluate(solved.default), local.evaluate(local.default)
+        assert a is not None and b is not None and a <= b
+        if d.name.startswith("sar-3"):  # local search is stuck 12% above the optimum there
+            assert a[0] < b[0] * 0.95
