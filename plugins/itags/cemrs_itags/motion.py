@@ -2,8 +2,10 @@
 
 Aerial robots fly straight. On the ground a query is answered, in this order, by the
 straight segment when it is free; by the PRM* roadmap of the map, pulled tight; as
-unreachable when the free-space raster puts the two points in different components; by
-RRT-Connect (simplified, pulled tight); else as unreachable (None).
+unreachable when ``reach.Reachability`` separates the two points (the grid's own cells on
+a grid map, else a raster, plus what earlier searches found); on a grid map that joins
+them, by the grid's own path; by RRT-Connect (simplified, pulled tight); by the raster's
+path when it joins them; else as unreachable (None).
 
 Every answer depends only on (map, seed, options, mobility, a, b), so it is cached for
 the whole process: planning the same domain again, or a domain whose speeds were
@@ -29,11 +31,17 @@ Mobility = Literal["ground", "aerial"]
 
 
 def map_fingerprint(free_space: FreeSpace) -> str:
-    """Names a map by its content (kind and every field), for the process-wide cache."""
-    dump = getattr(free_space, "model_dump_json", None)
-    text = dump() if callable(dump) else repr(free_space)
-    grid = getattr(free_space, "occupancy", None)  # a grid map: its cells, not only its path
-    text += str(getattr(grid, "digest", ""))
+    """Names a map by its content, for the process-wide cache.
+
+    A grid map by its cells (the digest of the occupancy bits, the grid's shape, its
+    resolution and origin), never by its path: editing the image re-plans, and two copies
+    of one grid share their paths. Any other map by its kind and every field."""
+    grid = getattr(free_space, "occupancy", None)
+    if grid is not None:
+        text = f"grid:{grid.digest}:{grid.occupied.shape}:{grid.resolution!r}:{grid.origin!r}"
+    else:
+        dump = getattr(free_space, "model_dump_json", None)
+        text = dump() if callable(dump) else repr(free_space)
     return hashlib.sha256(f"{type(free_space).__qualname__}:{text}".encode()).hexdigest()
 
 
@@ -71,6 +79,9 @@ class _GroundPlanner:
         known = self._reach.decide(a, b)
         if known is False:
             return None
+        if known and self._reach.components.exact:  # a grid map: its cells give the path
+            points = self._reach.components.path(a, b)
+            return None if points is None else MotionPlan.through(tighten(points, fs.segment_free))
         points = rrt_connect(
             self._space, fs, a, b, self.seed,
             self.options.motion_time_limit, self.options.motion_restarts,

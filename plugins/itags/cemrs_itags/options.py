@@ -68,7 +68,8 @@ class ItagsOptions(BaseModel):
         ge=100,
         description=(
             "cells of the free-space raster used to detect unreachable points before "
-            "calling OMPL (passages narrower than one cell count as closed)"
+            "calling OMPL on polygon maps (passages narrower than one cell may count as "
+            "closed); a grid map uses its own cells"
         ),
     )
     roadmap_milestones: int = Field(

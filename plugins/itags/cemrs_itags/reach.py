@@ -19,7 +19,8 @@ walled in by obstacles costs no OMPL time-out:
 ``Reachability`` adds what the planner learnt: a path found joins two classes of points,
 a search that failed separates them, so no pair already known to be unreachable (or in
 the same class as one) is planned again. ``path`` gives a free polyline through the
-raster between two points of one component (the fallback when RRT-Connect finds none).
+raster between two points of one component: on a grid map the path itself (exact, and no
+OMPL time limit), elsewhere the fallback when RRT-Connect finds none.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from typing import Protocol
 
 import numpy as np
 from scipy import ndimage
-from scipy.sparse import coo_matrix
+from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components, dijkstra
 
 XY = tuple[float, float]
@@ -63,7 +64,9 @@ class FreeSpaceComponents:
         self._is_free = is_free
         self._segment_free = segment_free
         self._grid = grid
-        self._graph: coo_matrix | None = None
+        self._graph: csr_matrix | None = None
+        self._trees: dict[int, np.ndarray] = {}  # source cell -> Dijkstra predecessors
+        self.exact = grid is not None  # components (and paths) are those of the map itself
         if grid is not None:
             free = ~np.asarray(grid.occupied, dtype=bool)
             self._labels = ndimage.label(free, structure=EIGHT)[0]
@@ -172,7 +175,10 @@ class FreeSpaceComponents:
         shape = self._labels.shape
         graph = self._cell_graph()
         src, dst = int(np.ravel_multi_index(ca, shape)), int(np.ravel_multi_index(cb, shape))
-        _, pred = dijkstra(graph, directed=False, indices=src, return_predecessors=True)
+        if src not in self._trees:
+            self._trees[src] = dijkstra(graph, directed=False, indices=src,
+                                        return_predecessors=True)[1]
+        pred = self._trees[src]
         chain = [dst]
         while chain[-1] != src:
             chain.append(int(pred[chain[-1]]))
@@ -180,7 +186,7 @@ class FreeSpaceComponents:
         centre = self._grid.centre if self._grid is not None else self._centre
         return [a, *(centre(int(r), int(c)) for r, c in cells), b]
 
-    def _cell_graph(self) -> coo_matrix:
+    def _cell_graph(self) -> csr_matrix:
         """The weighted graph of the cells whose centres see each other (built on first use)."""
         if self._graph is None:
             shape = self._labels.shape
@@ -201,7 +207,7 @@ class FreeSpaceComponents:
             rc = np.stack(np.unravel_index(edges.ravel(), shape), axis=1).reshape(-1, 2, 2)
             weights = np.hypot(*(rc[:, 0] - rc[:, 1]).T.astype(float)) if len(edges) else []
             n = self._labels.size
-            self._graph = coo_matrix((weights, (edges[:, 0], edges[:, 1])), shape=(n, n))
+            self._graph = coo_matrix((weights, (edges[:, 0], edges[:, 1])), shape=(n, n)).tocsr()
         return self._graph
 
 
