@@ -58,15 +58,14 @@ def test_a_ground_team_is_told_which_robot_cannot_get_from_where_to_where(
     assert reasons == [(r.name, tuple(r.start), B1, "B1") for r in d.robots]
 
 
-def test_no_ground_path_leads_into_the_ring_and_paths_outside_are_unchanged() -> None:
-    walled, plain = walled_sar1(drone=False), load_scenario("sar-1")
-    options = ItagsOptions()
-    inside = MotionPlanner(walled.map, 0, options)
-    outside = MotionPlanner(plain.map, 0, options)
-    ends = {t.end for t in plain.tasks if t.name != "B1"} | {r.start for r in plain.robots}
-    for p in sorted(ends):
-        assert inside.plan("ground", p, B1) is None
-        assert inside.plan("aerial", p, B1) is not None
-    far = sorted(ends)[:2]
-    assert inside.plan("ground", *far) is not None
-    assert outside.plan("ground", *far) is not None
+def test_no_ground_path_leads_into_the_ring_but_the_town_outside_stays_reachable() -> None:
+    walled = walled_sar1(drone=False)
+    motion = MotionPlanner(walled.map, 0, ItagsOptions())
+    points = sorted({t.end for t in walled.tasks if t.name != "B1"} | {r.start for r in walled.robots})
+    for p in points:
+        assert motion.plan("ground", p, B1) is None
+        assert motion.plan("aerial", p, B1) is not None
+    for a, b in zip(points, points[1:], strict=False):
+        path = motion.plan("ground", a, b)
+        assert path is not None
+        assert all(walled.map.segment_free(u, v) for u, v in zip(path.path, path.path[1:], strict=False))
