@@ -8,7 +8,7 @@ model over all allocations (``cemrs_itags.reference``) on the same paths, marked
 when proven optimal; ``gap`` is ITAGS's makespan over it. Targets (2-core machine):
 4x7 planned in <= 0.3 s, 10x20 in <= 10 s, makespan within 5% of the optimum on 4x7.
 Last, 30 more generated 4x7 problems (seeds 100-129), summarised only. Each problem is
-planned twice: plain ITAGS (the defaults) and with the opt-in ``goal_nodes=50``.
+planned twice: plain ITAGS (``goal_nodes=0``) and with the default ``goal_nodes=50``.
 Row ``sar-1-walled``: sar-1 with task B1 walled in by a closed ring of thin walls and a
 drone added (only the drone can do B1; the ground robots' queries to B1 must be decided
 unreachable at once, not by OMPL time-outs).
@@ -34,7 +34,7 @@ from cemrs_itags.tables import build_tables
 REFERENCE_SECONDS = {"4x7": 20.0, "5x7w": 20.0, "6x12": 40.0}  # CP-SAT deterministic seconds; none for 10x20
 
 
-REFINE = ItagsOptions(goal_nodes=50)  # the opt-in row: 50 more nodes after the first goal
+REFINE = ItagsOptions()  # the default: goal_nodes=50 more nodes after the first goal
 
 
 @dataclass
@@ -73,7 +73,7 @@ def walled_sar1() -> Domain:
 
 def run(name: str, d: Domain, size: str) -> Row:
     clear_cache()
-    options = ItagsOptions()
+    options = ItagsOptions(goal_nodes=0)  # plain ITAGS: the first goal popped
     s = ItagsPlanner(options, seed=0).plan(d)
     assert s.feasible and s.makespan is not None, f"{name}: {s.infeasibility}"
     clear_cache()
@@ -96,7 +96,7 @@ def main() -> None:
     for robots, tasks, seeds in ((4, 7, range(8)), (6, 12, range(4)), (10, 20, range(3))):
         cases += [(f"gen-{robots}x{tasks}-s{s}", sar_problem(robots, tasks, s), f"{robots}x{tasks}")
                   for s in seeds]
-    print(f"{'':<31}{'plain ITAGS (default)':^35}{'goal_nodes=50 (opt-in)':^27}")
+    print(f"{'':<31}{'plain ITAGS (goal_nodes=0)':^35}{'goal_nodes=50 (default)':^27}")
     print(f"{'problem':<18}{'size':>6}{'paths':>7}{'plan s':>9}{'nodes':>7}"
           f"{'makespan':>11}{'gap':>8}{'plan s':>9}{'makespan':>11}{'gap':>8}{'optimum':>11}")
     rows = []
@@ -115,7 +115,7 @@ def main() -> None:
         mine = [r for r in rows if r.size == size]
         for label, secs, gaps in (
             ("plain", [r.seconds for r in mine], [r.gap for r in mine if r.gap is not None]),
-            ("opt-in", [r.refined_seconds for r in mine],
+            ("default", [r.refined_seconds for r in mine],
              [r.refined_gap for r in mine if r.refined_gap is not None]),
         ):
             line = f"{size:>6} {label:>6}: plan s max {max(secs):.3f} mean {statistics.mean(secs):.3f}"
@@ -125,7 +125,7 @@ def main() -> None:
                          f" {within}/{len(gaps)} within 5%")
             print(line)
     more = [run(f"gen-4x7-s{seed}", sar_problem(4, 7, seed), "4x7") for seed in range(100, 130)]
-    for label, gaps in (("plain", [r.gap for r in more]), ("opt-in", [r.refined_gap for r in more])):
+    for label, gaps in (("plain", [r.gap for r in more]), ("default", [r.refined_gap for r in more])):
         known = [g for g in gaps if g is not None]
         print(f"4x7 seeds 100-129 {label:>6}: gap mean {100 * statistics.mean(known):.1f}% "
               f"max {100 * max(known):.1f}%, {sum(g <= 0.05 + 1e-12 for g in known)}/{len(known)} "

@@ -163,9 +163,11 @@ TASKS = [{"name": "tin", "origin": [75, 75], "duration": 10, "requires": {"cap":
 
 @pytest.fixture(scope="module")
 def courtyard(planner):
+    # S is fixed by hand (completed by the planner), so the case does not hang on which
+    # allocation the search happens to return.
     domain = walled(ROBOTS, TASKS, TYPES)
-    system = planner.plan(domain)
-    assert system.allocation == {"tin": ["g3"], "tout": ["g1"]}
+    system = planner.complete(domain, Allocation({"tin": ["g3"], "tout": ["g1"]}, domain))
+    assert system.feasible
     return domain, system
 
 

@@ -10,6 +10,7 @@ from collections.abc import Sequence
 import pytest
 from conftest import TINY
 from explain_support import (
+    SCENARIOS,
     context,
     explain,
     factor,
@@ -140,10 +141,22 @@ def test_z_boundary_a_change_just_under_and_just_over() -> None:
 
 
 def test_a_robot_whose_tasks_all_go_to_another_becomes_idle() -> None:
-    system = plan(SAR1)
-    robot = next(r for r in ("firetruck1", "firetruck2") if system.robots[r].route)
-    other = "firetruck2" if robot == "firetruck1" else "firetruck1"
-    e = explain(SAR1, [f"{t}: {robot} => {other}" for t in system.robots[robot].route])
+    # Hand every task of one robot to another robot that is on none of them and keeps
+    # each coalition covered, so the first robot is left with no work.
+    def still_covered(d: Domain, s: Solution, robot: str, other: str) -> bool:
+        for t in s.robots[robot].route:
+            team = {*s.allocation[t], other} - {robot}
+            have = sum(d.Q[d.robot_index[n]] for n in team)
+            if other in s.allocation[t] or not (have + 1e-9 >= d.Y[d.task_index[t]]).all():
+                return False
+        return True
+
+    domain, system, robot, other = next(
+        (d, s, r.name, o.name)
+        for d in map(scenario, SCENARIOS) for s in [plan(d)] for r in d.robots for o in d.robots
+        if r.name != o.name and s.robots[r.name].route and still_covered(d, s, r.name, o.name)
+    )
+    e = explain(domain, [f"{t}: {robot} => {other}" for t in system.robots[robot].route])
     assert e.feasible
     idle = factor(e, "robot_makespan", robot)
     assert idle.system > 0 and idle.foil == 0.0 and idle.change == -1.0 and idle.critical
@@ -164,7 +177,7 @@ def test_a_robot_without_work_in_s_becomes_busy() -> None:
 
 
 def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
-    # Coverage-only ITAGS (w_nsq=0) takes the one slow robot that covers the lift at once;
+    # Coverage-only, first-goal ITAGS (w_nsq=0, goal_nodes=0) takes the one slow robot that covers the lift at once;
     # two fast small robots together are much quicker. Built so, the test does not depend
     # on how close default ITAGS gets to the optimum on any scenario.
     from explain_support import PLUGINS
@@ -179,7 +192,7 @@ def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
         "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
                    "requires": {"capacity": 10}}],
     })
-    planner = PLUGINS.planner("itags", {"w_apr": "1", "w_nsq": "0"})
+    planner = PLUGINS.planner("itags", {"w_apr": "1", "w_nsq": "0", "goal_nodes": "0"})
     base = context()
     ctx = type(base)(planner=planner, planner_name="itags", comparator=base.comparator, filter=base.filter,
                      renderer=base.renderer, threshold=base.threshold)

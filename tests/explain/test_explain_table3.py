@@ -51,7 +51,8 @@ def test_wrong_task_requirement_shows_the_wrong_requirement(name: str) -> None:
     assert not e.feasible
     others = [r for r in system.allocation["D1"] if r != "ambulance1"]
     assert f"cannot work D1({req}) ({', '.join(others)}): lacks stretcher (required 1, provided 0)" in e.text
-    feasible = explain(wrong, ["dumptruck1 -> D1"])
+    helper = next(r for r in ("dumptruck1", "firetruck1", "firetruck2") if r not in system.allocation["D1"])
+    feasible = explain(wrong, [f"{helper} -> D1"])  # a forklift robot S does not already put on D1
     assert feasible.feasible
     (line,) = [m.string for m in lines(feasible.text, r"can work D1")]
     assert f"can work D1({req})" in line and "ambulance([2500, 1, 1, 0])" in line

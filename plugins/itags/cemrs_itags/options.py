@@ -16,12 +16,12 @@ class ItagsOptions(BaseModel):
         20000, gt=0, description="most search nodes to expand before giving up the search"
     )
     goal_nodes: int = Field(
-        0,
+        50,
         ge=0,
         description=(
-            "opt-in: after the first goal is popped, expand up to this many more nodes, "
+            "after the first goal is popped, expand up to this many more nodes, "
             "shortest planned makespan first, and return the goal of least makespan found "
-            "(0: plain ITAGS, the first goal)"
+            "(0: plain ITAGS, the first goal popped)"
         ),
     )
     time_limit: float = Field(
