@@ -4,7 +4,6 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 SCENARIO ?= sar-1
-FOIL ?= firetruck1 -> D3
 
 .PHONY: demo test lint bench clean
 
@@ -18,8 +17,12 @@ demo: $(STAMP)
 	$(BIN)/cemrs scenarios
 	$(BIN)/cemrs plugins
 	$(BIN)/cemrs plan $(SCENARIO)
-	$(BIN)/cemrs explain $(SCENARIO) --foil "$(FOIL)"
-	$(BIN)/cemrs --explainer cmaoe explain $(SCENARIO) --foil "$(FOIL)"
+	@echo "== Why not the ambulance on D1, instead of firetruck1? (CE-MRS)"
+	$(BIN)/cemrs explain $(SCENARIO) --foil "ambulance1 -> D1" --foil "firetruck1 -/-> D1"
+	@echo "== And with the dump truck's forklift beside it? (CE-MRS)"
+	$(BIN)/cemrs explain $(SCENARIO) --foil "dumptruck1 -> D1" --foil "ambulance1 -> D1" --foil "firetruck1 -/-> D1"
+	@echo "== The same question to the CMAoE baseline"
+	$(BIN)/cemrs --explainer cmaoe explain $(SCENARIO) --foil "dumptruck1 -> D1" --foil "ambulance1 -> D1" --foil "firetruck1 -/-> D1"
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
