@@ -15,6 +15,8 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
@@ -217,14 +219,21 @@ def _read_other(path: Path) -> np.ndarray:
     return arr
 
 
+@contextmanager
+def _reading(path: Path, what: str) -> Iterator[None]:
+    """File errors as one ScenarioError line naming the file and what it was for."""
+    try:
+        yield
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: {what} not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: cannot read the {what}: {exc}") from None
+
+
 def read_image(path: Path) -> np.ndarray:
     """Pixel brightness 0..1, row 0 at the top."""
-    try:
+    with _reading(path, "map image"):
         data = path.read_bytes()
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: map image not found") from None
-    except OSError as exc:
-        raise ScenarioError(f"{path}: cannot read the map image: {exc}") from None
     if data[:2] in _PGM_MAGIC:
         return _read_pgm(path, data)
     return _read_other(path)
@@ -232,12 +241,10 @@ def read_image(path: Path) -> np.ndarray:
 
 def parse_map_yaml(path: Path) -> dict[str, Any]:
     """The map_server YAML, checked: image, resolution, origin, negate, thresholds, mode."""
+    with _reading(path, "map file"):
+        text = path.read_text(encoding="utf-8")
     try:
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: map file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError(f"{path}: cannot read the map file: {exc}") from None
+        doc = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise ScenarioError(f"{path}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
     if not isinstance(doc, dict):
@@ -287,12 +294,8 @@ def _load(path: str, stamp: tuple[int, int], image_stamp: tuple[int, int]) -> Oc
 
 
 def _stamp(path: Path, what: str) -> tuple[int, int]:
-    try:
+    with _reading(path, what):
         st = path.stat()
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: {what} not found") from None
-    except OSError as exc:
-        raise ScenarioError(f"{path}: cannot read the {what}: {exc}") from None
     return st.st_mtime_ns, st.st_size
 
 
