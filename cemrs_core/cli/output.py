@@ -93,7 +93,8 @@ def gantt(domain: Domain, solution: Solution, width: int = 60) -> str:
         return ""
     scale = width / span
     name_w = max(len(r.name) for r in domain.robots)
-    rows = [f"{'':<{name_w}}  0{'':-<{width - 2}}{span / 60:.0f} min"]
+    end = f"{span / 60:.0f} min" if span >= 120 else f"{span:.0f} s"
+    rows = [f"{'':<{name_w}}  0{'':-<{width - 2}}{end}"]
     for robot in domain.robots:
         cells = ["."] * width
         rp = solution.robots.get(robot.name)
