@@ -92,6 +92,8 @@ def load_scenario(ref: str | Path) -> Domain:
             raise ScenarioError(
                 f"{ref}: no such file or built-in scenario; built-in: {', '.join(builtin_names())}"
             )
+    if path.is_dir():
+        raise ScenarioError(f"{path}: is a directory, not a scenario file")
     if path.suffix.lower() not in SUFFIXES:
         raise ScenarioError(f"{path}: unsupported file type '{path.suffix}'; use .yaml, .yml or .json")
     try:

@@ -61,4 +61,5 @@ def _report(exc: BaseException, prefix: str = "") -> None:
     debug = "--debug" in sys.argv or (isinstance(settings, Settings) and settings.debug)
     if debug:
         traceback.print_exception(exc, file=sys.stderr)
-    click.echo(f"cemrs: error: {prefix}{exc}", err=True)
+    message = " ".join(str(exc).split())  # one line, whatever a library put in its message
+    click.echo(f"cemrs: error: {prefix}{message}", err=True)

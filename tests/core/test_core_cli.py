@@ -130,3 +130,13 @@ def test_version_and_help():
     help_text = run_cli("--help").stdout
     for command in ("plan", "explain", "plugins", "scenarios", "import-itags"):
         assert command in help_text
+
+
+def test_out_of_range_threshold_and_seed_are_usage_errors():
+    for args in (["-Z", "-1"], ["--seed", "-5"], ["--seed", str(2**40)]):
+        result = run_cli("explain", "sar-1", "--foil", "firetruck1 -> D1", *args)
+        assert result.returncode == 2 and "is not in the range" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_directory_is_not_a_scenario(tmp_path):
+    one_line_error(run_cli("plan", str(tmp_path)), "is a directory, not a scenario file")
