@@ -14,7 +14,7 @@ from cemrs_core.domain import Domain
 from cemrs_core.errors import CemrsError, PluginError
 from cemrs_core.explanation import Explanation
 from cemrs_core.protocols import ExplainContext, Explainer, Planner, Question
-from cemrs_core.solution import Solution
+from cemrs_core.solution import Solution, describe_reason
 
 
 @contextmanager
@@ -49,6 +49,9 @@ def explain(
     context: ExplainContext,
 ) -> Explanation:
     """Answer the foil; ``stats.explain_seconds`` covers the foil alone, not S."""
+    if not system.feasible:
+        why = "; ".join(describe_reason(r) for r in system.infeasibility) or "no reason given by the planner"
+        raise CemrsError(f"the system's solution is infeasible ({why}), so there is no plan to contrast a foil with")
     start = time.perf_counter()
     with guard("explainer", explainer_name):
         result = explainer.explain(domain, system, foils, context)

@@ -190,3 +190,15 @@ class Solution(_Out):
 
     def to_json(self) -> dict[str, Any]:
         return self.model_dump(mode="json", by_alias=True)
+
+
+def describe_reason(reason: TraitDeficit | EmptyCoalition | PrecedenceViolation | NoMotionPlan) -> str:
+    """One plain sentence for an infeasibility reason (what ``cemrs plan`` prints)."""
+    if isinstance(reason, TraitDeficit):
+        return (f"{reason.task} needs {reason.trait} {reason.required:g} but "
+                f"[{', '.join(reason.coalition)}] provide {reason.provided:g}")
+    if isinstance(reason, EmptyCoalition):
+        return f"{reason.task} has no robot assigned"
+    if isinstance(reason, PrecedenceViolation):
+        return f"{reason.before} must finish before {reason.after} starts"
+    return f"{reason.robot} has no path from {list(reason.from_)} to {list(reason.to)}"

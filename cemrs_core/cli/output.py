@@ -8,7 +8,7 @@ from typing import Any
 
 from cemrs_core.domain import Domain
 from cemrs_core.explanation import Explanation
-from cemrs_core.solution import Solution
+from cemrs_core.solution import Solution, describe_reason
 
 TIMING_KEYS = ("plan_seconds", "explain_seconds")
 
@@ -60,7 +60,7 @@ def plan_text(domain: Domain, solution: Solution) -> str:
     if not solution.feasible:
         lines.append("No feasible plan:")
         for reason in solution.infeasibility:
-            lines.append("  * " + describe_reason(reason.model_dump(by_alias=True)))
+            lines.append("  * " + describe_reason(reason))
         return "\n".join(lines)
     assert solution.makespan is not None
     lines.append("")
@@ -108,17 +108,3 @@ def gantt(domain: Domain, solution: Solution, width: int = 60) -> str:
         rows.append(f"{robot.name:<{name_w}}  {''.join(cells)}")
     rows.append(f"{'':<{name_w}}  (~ travel, letter = first letter of the task, . waiting or idle)")
     return "\n".join(rows)
-
-
-def describe_reason(reason: dict[str, Any]) -> str:
-    kind = reason.get("kind")
-    if kind == "trait_deficit":
-        return (f"{reason['task']} needs {reason['trait']} {reason['required']:g} but "
-                f"[{', '.join(reason['coalition'])}] provide {reason['provided']:g}")
-    if kind == "empty_coalition":
-        return f"{reason['task']} has no robot assigned"
-    if kind == "precedence":
-        return f"{reason['before']} must finish before {reason['after']} starts"
-    if kind == "no_motion_plan":
-        return f"{reason['robot']} has no path from {list(reason['from'])} to {list(reason['to'])}"
-    return str(reason)

@@ -140,3 +140,16 @@ def test_out_of_range_threshold_and_seed_are_usage_errors():
 
 def test_a_directory_is_not_a_scenario(tmp_path):
     one_line_error(run_cli("plan", str(tmp_path)), "is a directory, not a scenario file")
+
+
+def test_explaining_an_infeasible_plan_says_why_there_is_nothing_to_contrast(tmp_path):
+    from cemrs_core.loader import load_scenario, save_scenario
+
+    path = tmp_path / "impossible.yaml"
+    save_scenario(load_scenario("sar-2").with_requirement("D3", "capacity", 99999), path)
+    plan = run_cli("plan", str(path))
+    assert plan.returncode == 0 and "No feasible plan:" in plan.stdout
+    assert "D3 needs capacity 99999 but [dumptruck1, firetruck1, firetruck2, ambulance1] provide 10500" in plan.stdout
+    assert "the whole team provides 10500" in plan.stderr  # the load-time warning
+    one_line_error(run_cli("explain", str(path), "--foil", "firetruck1 -> D1"),
+                   "the system's solution is infeasible (D3 needs capacity 99999")
