@@ -10,7 +10,7 @@ import click
 from cemrs_core import pipeline
 from cemrs_core.cli.output import dumps, explain_json, plan_json, plan_text
 from cemrs_core.cli.settings import Settings, absorb, global_options, parse_pairs
-from cemrs_core.errors import FoilError
+from cemrs_core.errors import FoilError, ScenarioError
 from cemrs_core.foil import parse_foil
 from cemrs_core.loader import builtin_names, load_scenario, save_scenario, scenario_yaml
 from cemrs_core.plugins import KINDS, Plugins
@@ -121,11 +121,14 @@ def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
 @click.option("-o", "--output", type=click.Path(path_type=Path), help="Scenario file to write (.yaml or .json).")
 @click.option("--map", "map_", type=click.Path(path_type=Path), help="ROS map_server YAML for the problem's pgm map.")
 @click.option("--traits", default=None, help="Names for the traits, by position: a,b,c.")
+@click.option("--force", is_flag=True, help="Overwrite OUTPUT when it exists.")
 @global_options
 @click.pass_context
 def import_itags_cmd(ctx: click.Context, problem: Path, output: Path | None, map_: Path | None,
-                     traits: str | None, **values: Any) -> None:
+                     traits: str | None, force: bool, **values: Any) -> None:
     """Convert an ITAGS (grstapse) problem file into a cemrs scenario."""
+    if output is not None and output.exists() and not force:
+        raise ScenarioError(f"{output} exists; give --force to overwrite it")
     _, plugins = _setup(ctx, values)
     reader = plugins.scenario_reader("itags")
     options: dict[str, Any] = {"map": map_, "traits": traits.split(",") if traits else None, "renames": []}
@@ -137,7 +140,5 @@ def import_itags_cmd(ctx: click.Context, problem: Path, output: Path | None, map
     if output is None:
         click.echo(scenario_yaml(domain), nl=False)
     else:
-        if output.exists():
-            click.echo(f"cemrs: overwriting {output}", err=True)
         save_scenario(domain, output)
         click.echo(f"cemrs: wrote {output} ({len(domain.robots)} robots, {len(domain.tasks)} tasks)", err=True)

@@ -101,3 +101,15 @@ def test_polypixel_10r20t_plans_and_explains(cli: Cli) -> None:
     assert all(solution["allocation"][t] for t in solution["tasks"])  # every task, task0 (no requirement) too
     legs = [leg for r in solution["robots"].values() for leg in r["legs"]]
     assert all(len(leg["path"]) <= 2 for leg in legs)  # free space: straight lines
+
+
+def test_import_never_overwrites_a_file_without_force(tmp_path: Path, cli: Cli) -> None:
+    path = write_problem(tmp_path, fresh_problem())
+    out = tmp_path / "mine.yaml"
+    out.write_text("# the user's own scenario\n")
+    proc = cli("import-itags", str(path), "-o", str(out))
+    assert proc.returncode == 2 and "exists; give --force to overwrite it" in proc.stderr
+    assert out.read_text() == "# the user's own scenario\n"  # nothing the user had is lost
+    forced = cli("import-itags", str(path), "-o", str(out), "--force")
+    assert forced.returncode == 0, forced.stderr
+    assert load_scenario(out).robots
