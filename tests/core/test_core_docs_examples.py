@@ -1,4 +1,4 @@
-"""The user guide's sessions are real: each `$ cemrs ...` block prints what the guide shows."""
+"""The user guide's and the README's sessions are real: each `$ cemrs ...` block prints what it shows."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ def sessions(path: Path) -> list[tuple[str, list[str]]]:
     return out
 
 
-GUIDE = sessions(ROOT / "docs" / "user-guide.md")
+GUIDE = sessions(ROOT / "docs" / "user-guide.md") + sessions(ROOT / "README.md")
 
 
 def test_the_guide_has_sessions() -> None:
