@@ -29,7 +29,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cemrs_itags.fastsched import Coverage, Precedence, fast_schedule
+from cemrs_itags.fastsched import Coverage, FastSchedule, Precedence, fast_schedule
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.reference import optimum
 from cemrs_itags.tables import Tables
@@ -71,11 +71,7 @@ class Completer:
 
     def evaluate(self, coalitions: Sequence[tuple[int, ...]]) -> tuple[float, float] | None:
         """(makespan, sum of finishes) of the list schedule of the completed allocation."""
-        full = [self.complete(m, c) for m, c in enumerate(coalitions)]
-        self.scheduler_calls += 1
-        result = fast_schedule(self.t, full, [self.duration(m, c) for m, c in enumerate(full)],
-                               self.prec, priority=self.priority)
-        return None if result is None else (result.makespan, result.flow)
+        return self._plain(tuple(self.complete(m, c) for m, c in enumerate(coalitions)))
 
     def complete(self, m: int, members: tuple[int, ...]) -> tuple[int, ...]:
         """Task m's coalition made to cover it (itself when it already does)."""
@@ -148,9 +144,8 @@ class Completer:
                 seed: int) -> Coalitions:
         """The better (by the list schedule) of ``plan`` and the allocation CP-SAT finds
         over all allocations within ``seconds`` deterministic seconds, hinted with it."""
-        mine = self._plain(plan)
-        listed = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
-                               self.prec)
+        listed = self._listed(plan)
+        mine = None if listed is None else (listed.makespan, listed.flow)
         hint = None if listed is None else forward_pass(self.t, plan, listed.routes,
                                                         self.t.precedence)
         ref = optimum(self.t, options, seconds, seed, hint)
@@ -179,7 +174,11 @@ class Completer:
         return tuple(out)
 
     def _plain(self, plan: Coalitions) -> tuple[float, float] | None:
-        self.scheduler_calls += 1
-        result = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
-                               self.prec, priority=self.priority)
+        """(makespan, sum of finishes) of the list schedule of ``plan`` as it is."""
+        result = self._listed(plan)
         return None if result is None else (result.makespan, result.flow)
+
+    def _listed(self, plan: Coalitions) -> FastSchedule | None:
+        self.scheduler_calls += 1
+        return fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)],
+                             self.prec, priority=self.priority)
