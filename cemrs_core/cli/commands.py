@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -83,7 +84,8 @@ def plugins_cmd(ctx: click.Context, **values: Any) -> None:
     if s.format == "json":
         click.echo(dumps({"plugins": [
             {"name": i.name, "distribution": i.distribution, "version": i.version,
-             "hooks": list(i.hooks), "provides": [{"kind": k, "name": n} for k, n in i.provides],
+             "hooks": list(i.hooks),
+             "provides": [{"kind": k, "name": n, "options": _options(plugins, k, n)} for k, n in i.provides],
              "error": i.error}
             for i in infos
         ]}))
@@ -92,11 +94,28 @@ def plugins_cmd(ctx: click.Context, **values: Any) -> None:
     for i in infos:
         for kind, name in i.provides:
             click.echo(f"{kind:<16} {name:<12} {i.name:<14} {i.distribution} {i.version}")
+            opts = _options(plugins, kind, name)
+            if opts:
+                flag = "--planner-opt" if kind == "planner" else "--explainer-opt"
+                shown = ", ".join(f"{k}={v['default']}" for k, v in opts.items())
+                click.echo(textwrap.fill(f"{flag} {shown}", width=100, initial_indent=" " * 17,
+                                         subsequent_indent=" " * 19))
         if i.error:
             click.echo(f"{'(failed)':<16} {'-':<12} {i.name:<14} {i.distribution} {i.version}: {i.error}")
     missing = [k for k in KINDS if not plugins.names(k)]
     if missing:
         click.echo(f"(nothing installed for: {', '.join(missing)})")
+
+
+def _options(plugins: Plugins, kind: str, name: str) -> dict[str, dict[str, Any]]:
+    """A planner's or explainer's options with their defaults and descriptions."""
+    if kind not in ("planner", "explainer"):
+        return {}
+    model = plugins.spec(kind, name).options
+    return {
+        key: {"default": field.default, "description": field.description or ""}
+        for key, field in model.model_fields.items()
+    }
 
 
 @click.command("scenarios")

@@ -50,7 +50,7 @@ def test_plugins_lists_builtins_with_distribution_and_json():
     data = json.loads(run_cli("--format", "json", "plugins").stdout)
     itags = next(p for p in data["plugins"] if p["name"] == "itags")
     assert itags["distribution"] == "cemrs" and itags["error"] is None
-    assert {"kind": "planner", "name": "itags"} in itags["provides"]
+    assert ("planner", "itags") in [(p["kind"], p["name"]) for p in itags["provides"]]
 
 
 def test_plugins_shows_a_load_failure(plugin_site):
@@ -153,3 +153,12 @@ def test_explaining_an_infeasible_plan_says_why_there_is_nothing_to_contrast(tmp
     assert "the whole team provides 10500" in plan.stderr  # the load-time warning
     one_line_error(run_cli("explain", str(path), "--foil", "firetruck1 -> D1"),
                    "the system's solution is infeasible (D3 needs capacity 99999")
+
+
+def test_plugins_shows_each_planner_and_explainer_option_with_its_default():
+    text = run_cli("plugins").stdout
+    assert "--planner-opt w_apr=0.5, w_nsq=0.5" in text
+    data = json.loads(run_cli("plugins", "--format", "json").stdout)
+    itags = next(p for p in data["plugins"] if p["name"] == "itags")
+    planner = next(p for p in itags["provides"] if p["kind"] == "planner")
+    assert planner["options"]["w_nsq"]["default"] == 0.5 and planner["options"]["w_nsq"]["description"]
