@@ -51,6 +51,11 @@ class _Node:
     def key(self) -> tuple[float, float]:
         return (self.score, self.flow)
 
+    def refine_key(self) -> tuple[float, float, float]:
+        """The order after the first goal: makespan, then APR (a plateau of equal makespans
+        is followed down to a goal, not across), then the sum of finishes."""
+        return (self.makespan, self.apr, self.flow)
+
 
 @dataclass(frozen=True)
 class SearchResult:
@@ -112,10 +117,7 @@ class AllocationSearch:
             expanded += 1
             if (node.apr, node.score) < (best_popped.apr, best_popped.score):
                 best_popped = node
-            for child in self._children(node):
-                if child.coalitions in seen or math.isinf(child.score):
-                    continue
-                seen.add(child.coalitions)
+            for child in self._new_children(node, seen):
                 if self._is_goal(child) and (best_goal is None or child.key() < best_goal.key()):
                     best_goal = child
                 heapq.heappush(heap, (child.key(), self._tick(), child))
@@ -125,11 +127,11 @@ class AllocationSearch:
     def _refine(self, goal: _Node, heap: list[tuple[tuple[float, float], int, _Node]],
                 seen: set[Coalitions], deadline: float) -> tuple[_Node, int]:
         """The opt-in phase after the first goal (``goal_nodes`` > 0): the open nodes are
-        re-ordered by their makespan (that of the plan they complete to, then the sum of
-        finishes), nodes not shorter than the best goal are dropped, and up to
-        ``goal_nodes`` more are expanded; the goal of least makespan wins."""
+        re-ordered by ``_Node.refine_key``, nodes not shorter than the best goal are
+        dropped, and up to ``goal_nodes`` more are expanded; the goal of least makespan
+        wins."""
         best = goal
-        ordered = [((n.makespan, n.apr, n.flow), tick, n) for _, tick, n in heap]
+        ordered = [(n.refine_key(), tick, n) for _, tick, n in heap]
         heapq.heapify(ordered)
         expanded = 0
         while ordered and expanded < self.opts.goal_nodes and time.perf_counter() <= deadline:
@@ -140,12 +142,9 @@ class AllocationSearch:
                 best = node
                 continue
             expanded += 1
-            for child in self._children(node):
-                if child.coalitions in seen or math.isinf(child.score):
-                    continue
-                seen.add(child.coalitions)
+            for child in self._new_children(node, seen):
                 if _better_goal(child, best):
-                    heapq.heappush(ordered, ((child.makespan, child.apr, child.flow), self._tick(), child))
+                    heapq.heappush(ordered, (child.refine_key(), self._tick(), child))
         return best, expanded
 
     @staticmethod
@@ -182,6 +181,15 @@ class AllocationSearch:
                 shortfall = node.shortfall.copy()
                 shortfall[m] = np.maximum(shortfall[m] - self.Q[n], 0.0)
                 out.append(self._node(coalitions, shortfall))
+        return out
+
+    def _new_children(self, node: _Node, seen: set[Coalitions]) -> list[_Node]:
+        """The children not generated before that have a schedule, now marked as seen."""
+        out = []
+        for child in self._children(node):
+            if child.coalitions not in seen and not math.isinf(child.score):
+                seen.add(child.coalitions)
+                out.append(child)
         return out
 
     def _complete_greedily(self, node: _Node) -> Coalitions | None:
