@@ -40,7 +40,6 @@ class ItagsPlanner:
         tables, stats = self._tables(domain)
         empty: list[tuple[int, ...]] = [() for _ in domain.tasks]
         reasons = team_reasons(tables)
-        stats.update(nodes_expanded=0, scheduler_calls=0)
         if reasons:
             return infeasible_solution(tables, empty, reasons, self._done(stats, clock))
         result = AllocationSearch(tables, self.options, self.seed).run()
@@ -62,7 +61,6 @@ class ItagsPlanner:
         """S' for A' exactly as given (plus ``orders``: (first, second) pairs), or why not."""
         clock = time.perf_counter()
         tables, stats = self._tables(domain)
-        stats.update(nodes_expanded=0, scheduler_calls=0)
         coalitions = [tuple(domain.robot_index[r] for r in allocation.coalition(t.name))
                       for t in domain.tasks]
         asked = list(orders or [])
@@ -78,7 +76,8 @@ class ItagsPlanner:
     def _tables(self, domain: Domain) -> tuple[Tables, dict[str, Any]]:
         motion = MotionPlanner(domain.map, self.seed, self.options)
         tables = build_tables(domain, motion)
-        return tables, {"motion_queries": motion.queries, "motion_cache_hits": motion.cache_hits}
+        return tables, {"motion_queries": motion.queries, "motion_cache_hits": motion.cache_hits,
+                        "nodes_expanded": 0, "scheduler_calls": 0}
 
     def _scheduled(
         self,
@@ -89,7 +88,7 @@ class ItagsPlanner:
         clock: float,
     ) -> Solution:
         exact = schedule(tables, coalitions, precedence, self.options, self.seed)
-        stats["scheduler_calls"] = stats.get("scheduler_calls", 0) + 1
+        stats["scheduler_calls"] += 1
         stats["schedule_optimal"] = exact.optimal
         if not exact.optimal:
             stats["schedule_gap"] = exact.gap
