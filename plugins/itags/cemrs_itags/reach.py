@@ -226,10 +226,7 @@ class Reachability:
 
     def _key(self, p: XY) -> tuple[object, ...]:
         c = self.components.component(p)
-        key: tuple[object, ...] = ("point", p) if c is None else ("component", c)
-        while key in self._parent:
-            key = self._parent[key]
-        return key
+        return self._root(("point", p) if c is None else ("component", c))
 
     def decide(self, a: XY, b: XY) -> bool | None:
         """True: a reaches b; False: it cannot; None: not known yet."""
