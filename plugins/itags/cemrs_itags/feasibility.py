@@ -75,11 +75,11 @@ def team_reasons(tables: Tables) -> list[Infeasibility]:
 
 
 def _unreachable(tables: Tables, n: int, m: int) -> NoMotionPlan:
-    task = tables.domain.tasks[m].name
-    robot = tables.domain.robots[n].name
+    """Robot n cannot get to task m's origin or, failing that, cannot move it to its end."""
     if not math.isfinite(tables.start_time[n][m]):
-        return NoMotionPlan(robot=robot, to=tables.origin[m], task=task, from_=tables.start[n])
-    return NoMotionPlan(robot=robot, to=tables.end[m], task=task, from_=tables.origin[m])
+        return NoMotionPlan(robot=tables.domain.robots[n].name, to=tables.origin[m],
+                            task=tables.domain.tasks[m].name, from_=tables.start[n])
+    return _unreachable_motion(tables, n, m)
 
 
 def motion_reasons(tables: Tables, coalitions: Sequence[Sequence[int]]) -> list[Infeasibility]:
