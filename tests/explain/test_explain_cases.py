@@ -32,11 +32,6 @@ from cemrs_explain.explainer import CemrsExplainer
 SAR1 = scenario("sar-1")
 
 
-def covers(domain: Domain, robot: str, task: str) -> bool:
-    q = domain.Q[domain.robot_index[robot]]
-    return bool((q + 1e-9 >= domain.Y[domain.task_index[task]]).all())
-
-
 def unordered_pair(domain: Domain, system: Solution) -> tuple[str, str]:
     """Two tasks that overlap in S and that T does not order."""
     for a in domain.tasks:
