@@ -25,6 +25,7 @@ from collections.abc import Iterator
 from cemrs_core import pipeline
 from cemrs_core.domain import Domain
 from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.generate import sar_problem
 from cemrs_core.loader import builtin_names, load_scenario
 from cemrs_core.plugins import Plugins
 from cemrs_core.protocols import ExplainContext, Question
@@ -37,10 +38,6 @@ def problems(n_robots: int, n_tasks: int, seeds: int, builtins: bool) -> Iterato
     if builtins:
         for name in builtin_names():
             yield name, load_scenario(name)
-    try:
-        from cemrs_core.generate import sar_problem
-    except ImportError:  # the generator is optional: the built-in scenarios are 4x7 too
-        return
     for seed in range(seeds):
         yield f"sar_problem({n_robots}, {n_tasks}, {seed})", sar_problem(n_robots, n_tasks, seed)
 

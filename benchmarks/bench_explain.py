@@ -19,6 +19,7 @@ from collections.abc import Iterator
 from cemrs_core import pipeline
 from cemrs_core.domain import Domain
 from cemrs_core.foil import Instead, Order, Why, WhyNot
+from cemrs_core.generate import sar_problem
 from cemrs_core.loader import builtin_names, load_scenario
 from cemrs_core.plugins import Plugins
 from cemrs_core.protocols import ExplainContext, Question
@@ -28,12 +29,6 @@ TARGET_MS = 50.0
 
 
 def problems(seeds: int) -> Iterator[tuple[str, Domain]]:
-    try:
-        from cemrs_core.generate import sar_problem
-    except ImportError:  # the generator is optional: the built-in scenarios are 4x7 too
-        for name in builtin_names():
-            yield name, load_scenario(name)
-        return
     for name in builtin_names():
         yield name, load_scenario(name)
     for seed in range(seeds):
