@@ -159,8 +159,12 @@ class _Converter:
         domain = parse_scenario(scenario, str(self.path))
         return ImportResult(domain, self.result_renames, self.moved, self.notes)
 
-    def _rename(self, section: str, originals: list[str], names: list[str]) -> None:
-        for i, (old, new) in enumerate(zip(originals, names, strict=True)):
+    def _rename(self, section: str, originals: list[str], names: list[str],
+                indices: list[int] | None = None) -> None:
+        """Record each changed name at its position in the file (``indices``, when only
+        some entries were kept)."""
+        positions = range(len(originals)) if indices is None else indices
+        for i, old, new in zip(positions, originals, names, strict=True):
             if old != new:
                 self.result_renames.append(Rename(section, i, old, new))
 
@@ -214,9 +218,7 @@ class _Converter:
                 self.notes.append(f"tasks[{i}] {raw[i].get('name')} is not in plan_task_indices: left out")
         originals = [f.text(raw[i], "name", f"tasks[{i}]") for i in kept]
         names = unique_names(originals, "task")
-        for i, old, new in zip(kept, originals, names, strict=True):
-            if old != new:
-                self.result_renames.append(Rename("tasks", i, old, new))
+        self._rename("tasks", originals, names, kept)
         out = []
         for i, kind, name in zip(kept, originals, names, strict=True):
             t, where = raw[i], f"tasks[{i}] ({kind})"
