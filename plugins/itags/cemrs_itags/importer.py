@@ -137,7 +137,7 @@ class _Converter:
         traits = _trait_names(f, count, self.trait_arg)
         type_names, types, type_mp = self._species(species, vectors, traits, planners)
         robots = self._robots(type_names)
-        tasks, kept = self._tasks(traits, count, planners)
+        tasks, kept = self._tasks(traits, planners)
         used = sorted({type_mp[t] for t in type_names.values()} | {t["_mp"] for t in tasks})
         grid = self._grid(planners, used)
         if grid is not None:
@@ -205,7 +205,7 @@ class _Converter:
             out.append({"name": name, "type": type_names[sp], "start": list(start)})
         return out
 
-    def _tasks(self, traits: list[str], count: int,
+    def _tasks(self, traits: list[str],
                planners: list[MotionPlannerInfo]) -> tuple[list[dict[str, Any]], list[int]]:
         f = self.f
         raw = [f.entry(t, f"tasks[{i}]") for i, t in enumerate(f.items(self.data, "tasks"))]
@@ -223,8 +223,9 @@ class _Converter:
         for i, kind, name in zip(kept, originals, names, strict=True):
             t, where = raw[i], f"tasks[{i}] ({kind})"
             desired = f.vector(t, "desired_traits", where)
-            if len(desired) != count:
-                raise f.error(f"{where}.desired_traits", f"{len(desired)} values, but species have {count} traits")
+            if len(desired) != len(traits):
+                raise f.error(f"{where}.desired_traits",
+                              f"{len(desired)} values, but species have {len(traits)} traits")
             origin = f.point(t, "initial_configuration", where)
             task: dict[str, Any] = {"name": name, "kind": kind, "origin": list(origin)}
             if "terminal_configuration" in t:
