@@ -26,7 +26,6 @@ FREE_MARGIN = 0.05  # free-space bounds: the points' box grown by 5% of its size
 class MotionPlannerInfo:
     """One ``motion_planners`` entry: the map file it plans on, or None for straight lines."""
 
-    index: int
     map_file: str | None  # as written in the problem file (relative to the original repository)
 
     @property
@@ -60,14 +59,14 @@ def classify(fields: Fields, planners: list[Any]) -> list[MotionPlannerInfo]:
         env_type = env.get("environment_type")
         config = env.get("configuration_type", algo.get("configuration_type"))
         if env_type == "pgm":
-            out.append(MotionPlannerInfo(k, fields.text(env, "yaml_filepath", f"{where}.environment_parameters")))
+            out.append(MotionPlannerInfo(fields.text(env, "yaml_filepath", f"{where}.environment_parameters")))
         elif config == "graph":
             complete = env.get("is_complete", algo.get("is_complete"))
             if complete is not True:
                 raise fields.error(f"{where}.environment_parameters",
                                    "only complete graphs (is_complete: true, straight lines) are supported; "
                                    f"got is_complete {complete!r}")
-            out.append(MotionPlannerInfo(k, None))
+            out.append(MotionPlannerInfo(None))
         else:
             raise fields.error(f"{where}.environment_parameters",
                                f"unsupported motion planner (environment_type {env_type!r}, "
