@@ -142,9 +142,8 @@ def infeasibility_views(domain: Domain, causes: Sequence[Infeasibility]) -> list
                                                                   strict=True) if v > 0]
             out.append({"kind": "empty_coalition", "task": task, "needs": needs})
         elif isinstance(cause, PrecedenceViolation):
-            direct = (cause.before, cause.after) in set(domain.precedence)
             out.append({"kind": "precedence", "before": cause.before, "after": cause.after,
-                        "cycle": cause.cycle, "in_network": direct})
+                        "cycle": cause.cycle})
         elif isinstance(cause, NoMotionPlan):
             rtype = domain.robot(cause.robot).type
             out.append({"kind": "no_motion_plan", "robot": cause.robot, "type": rtype,
