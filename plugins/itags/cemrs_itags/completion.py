@@ -14,7 +14,7 @@ time) and is then improved by local search: each task's coalition in turn is rep
 by every other minimal coalition of one or two able robots that covers it, alone or
 together with moving one task of the robots it takes to another of its coalitions,
 keeping the first change that makes the list schedule's makespan (then its sum of finish
-times) drop, until a pass changes nothing, ``passes`` passes are done or the list
+times) drop, until a pass changes nothing, ``PASSES`` passes are done or the list
 schedules tried reach ``effort`` per task and robot (a count, so the same on any machine).
 Then, with ``solver_seconds`` > 0, CP-SAT gets the whole allocation problem (the model of
 ``reference``) hinted with that plan; its allocation, with members a task can do without
@@ -36,12 +36,13 @@ from cemrs_itags.tables import Tables
 from cemrs_itags.timing import forward_pass
 
 EPS = 1e-9
+PASSES = 3  # local-search passes over the tasks, at most
 Coalitions = tuple[tuple[int, ...], ...]
 
 
 class Completer:
     def __init__(self, tables: Tables, coverage: Coverage, precedence: Precedence,
-                 effort: int, passes: int = 3, solver_seconds: float = 0.0,
+                 effort: int, solver_seconds: float = 0.0,
                  options: ItagsOptions | None = None, seed: int = 0) -> None:
         self.t = tables
         self.coverage = coverage
@@ -58,7 +59,7 @@ class Completer:
         start = fast_schedule(tables, empty, [0.0] * tables.n_tasks, precedence, coverage)
         if start is not None:
             budget = effort * tables.n_tasks * tables.n_robots
-            self.default = self._improve(tuple(start.coalitions), passes, budget)
+            self.default = self._improve(tuple(start.coalitions), budget)
             if solver_seconds > 0:
                 self.default = self._solved(self.default, solver_seconds,
                                             options or ItagsOptions(), seed)
@@ -113,11 +114,11 @@ class Completer:
                  if self._covers(m, p) and not any(self._covers(m, (n,)) for n in p)]
         return [*singles, *pairs]
 
-    def _improve(self, plan: Coalitions, passes: int, budget: int) -> Coalitions:
+    def _improve(self, plan: Coalitions, budget: int) -> Coalitions:
         options = [self._alternatives(m) for m in range(self.t.n_tasks)]
         best = self._plain(plan)
         stop = self.scheduler_calls + budget
-        for _ in range(passes):
+        for _ in range(PASSES):
             changed = False
             for m in range(self.t.n_tasks):
                 for alt in options[m]:
