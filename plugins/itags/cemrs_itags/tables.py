@@ -82,13 +82,13 @@ def build_tables(domain: Domain, motion: MotionPlanner) -> Tables:
         start=[r.start for r in domain.robots],
         precedence=[(domain.task_index[a], domain.task_index[b]) for a, b in domain.precedence],
     )
+    mobilities = sorted(set(mobility))
     queries: set[tuple[Mobility, XY, XY]] = set()
-    for mob in sorted(set(mobility)):
+    for mob in mobilities:
         queries.update((mob, s, o) for s in {t.start[n] for n in range(t.n_robots)
                                              if mobility[n] == mob} for o in t.origin)
         queries.update((mob, e, o) for e in t.end for o in t.origin)
-    # A task's own motion: on the ground when any member is, so ask both when both exist.
-    for mob in sorted(set(mobility)):
+        # A task's own motion: on the ground when any member is, so ask both when both exist.
         queries.update((mob, o, e) for o, e in zip(t.origin, t.end, strict=True))
     for q in sorted(queries):
         t.plans[q] = motion.plan(*q)
@@ -100,6 +100,6 @@ def build_tables(domain: Domain, motion: MotionPlanner) -> Tables:
         [[t.length(mobility[n], e, o) / t.speed[n] for o in t.origin] for e in t.end]
         for n in range(t.n_robots)
     ]
-    for mob in sorted(set(mobility)):
+    for mob in mobilities:
         t.task_len[mob] = [t.length(mob, o, e) for o, e in zip(t.origin, t.end, strict=True)]
     return t
