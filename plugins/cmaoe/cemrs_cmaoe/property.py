@@ -95,7 +95,7 @@ def order_in(solution: Solution) -> list[tuple[str, str]]:
 def _check_names(domain: Domain, q: Question) -> None:
     robots = [r.name for r in domain.robots]
     tasks = [t.name for t in domain.tasks]
-    names: list[tuple[str, str]] = []
+    names: list[tuple[str, str]]
     if isinstance(q, WhyNot | Why):
         names = [(q.robot, "robot"), (q.task, "task")]
     elif isinstance(q, Instead):
@@ -106,6 +106,15 @@ def _check_names(domain: Domain, q: Question) -> None:
         valid = robots if what == "robot" else tasks
         if name not in valid:
             raise FoilError(f"foil {q.question()!r}: unknown {what} '{name}'; {what}s: {', '.join(valid)}")
+
+
+def _entries(q: WhyNot | Why | Instead) -> list[tuple[tuple[str, str], int]]:
+    """The (task, robot) entries a question fixes, each with the value it asks for."""
+    if isinstance(q, WhyNot):
+        return [((q.task, q.robot), 1)]
+    if isinstance(q, Why):
+        return [((q.task, q.robot), 0)]
+    return [((q.task, q.replaced), 0), ((q.task, q.by), 1)]
 
 
 def property_of(
@@ -120,24 +129,19 @@ def property_of(
     orders: list[tuple[str, str]] = []
     for q in questions:
         _check_names(domain, q)
-        if isinstance(q, WhyNot):
-            fixed.pop((q.task, q.robot), None)
-            fixed[(q.task, q.robot)] = 1
-        elif isinstance(q, Why):
-            fixed.pop((q.task, q.robot), None)
-            fixed[(q.task, q.robot)] = 0
-        elif isinstance(q, Instead):
-            for key, value in (((q.task, q.replaced), 0), ((q.task, q.by), 1)):
-                fixed.pop(key, None)
-                fixed[key] = value
-        else:
+        if isinstance(q, Order):
             if q.first == q.second:
                 raise FoilError(f"foil {q.question()!r}: a task cannot come before itself")
             if (q.first, q.second) not in orders:
                 orders.append((q.first, q.second))
-    application = apply_foils(domain, system.alloc(domain), questions, order_in(system))
+            continue
+        for key, value in _entries(q):
+            fixed.pop(key, None)  # re-inserted, so ``fixed`` follows the last question on it
+            fixed[key] = value
+    alloc = system.alloc(domain)
+    application = apply_foils(domain, alloc, questions, order_in(system))
     prop = Property(fixed=tuple((t, r, v) for (t, r), v in fixed.items()), orders=tuple(orders))
-    direct = Allocation.from_matrix(prop.apply(domain, system.alloc(domain).matrix(domain)), domain)
+    direct = Allocation.from_matrix(prop.apply(domain, alloc.matrix(domain)), domain)
     if direct != application.allocation:  # the two readings of the questions must agree
         raise AssertionError(f"P applied to A gives {direct}, the foil gives {application.allocation}")
     return prop, application
