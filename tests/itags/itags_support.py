@@ -1,10 +1,14 @@
-"""Small hand-made domains for the ITAGS tests (free maps unless obstacles are given)."""
+"""Small hand-made domains for the ITAGS tests (free maps unless obstacles are given), and
+the planner's tables of a domain."""
 
 from __future__ import annotations
 
 from typing import Any
 
 from cemrs_core import Domain
+from cemrs_itags.motion import MotionPlanner
+from cemrs_itags.options import ItagsOptions
+from cemrs_itags.tables import Tables, build_tables
 
 
 def domain(
@@ -26,3 +30,8 @@ def domain(
         "tasks": [{"requires": {"a": 1}, **t} for t in tasks],
         "precedence": [list(p) for p in precedence or []],
     })
+
+
+def tables_of(d: Domain) -> Tables:
+    """The planner's tables of ``d`` with the default options and seed 0."""
+    return build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))

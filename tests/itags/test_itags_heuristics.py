@@ -6,14 +6,11 @@ import math
 
 import numpy as np
 import pytest
-from itags_support import domain
+from itags_support import domain, tables_of
 
 from cemrs_core import Allocation
 from cemrs_itags.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
-from cemrs_itags.motion import MotionPlanner
-from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
-from cemrs_itags.tables import build_tables
 
 
 def test_apr_is_the_remaining_shortfall_over_all_requirements() -> None:
@@ -35,10 +32,6 @@ def test_nsq_maps_the_makespan_between_the_bounds_and_tetaq_weights_both() -> No
     assert tetaq(0.0, math.inf, 0.5, 0.5) == math.inf
 
 
-def _tables(d):  # type: ignore[no-untyped-def]
-    return build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
-
-
 def test_lambda_best_is_the_longest_chain_of_static_durations() -> None:
     d = domain(robots=[("f1", "fast", (0, 0))],
                tasks=[{"name": "A", "origin": (10, 0), "duration": 5},
@@ -46,9 +39,9 @@ def test_lambda_best_is_the_longest_chain_of_static_durations() -> None:
                       {"name": "C", "origin": (30, 0), "duration": 11},
                       {"name": "D", "origin": (40, 0), "duration": 30}],
                precedence=[("A", "B"), ("B", "C")])
-    assert lambda_best(_tables(d)) == pytest.approx(30.0)  # D alone beats A-B-C (23)
+    assert lambda_best(tables_of(d)) == pytest.approx(30.0)  # D alone beats A-B-C (23)
     d2 = d.model_copy(update={"precedence": [("A", "B"), ("B", "C"), ("C", "D")]})
-    assert lambda_best(_tables(type(d).model_validate(d2.model_dump()))) == pytest.approx(53.0)
+    assert lambda_best(tables_of(type(d).model_validate(d2.model_dump()))) == pytest.approx(53.0)
 
 
 def test_lambda_worst_bounds_the_makespan_of_every_allocation() -> None:
@@ -57,7 +50,7 @@ def test_lambda_worst_bounds_the_makespan_of_every_allocation() -> None:
                       {"name": "B", "origin": (90, 10), "duration": 7},
                       {"name": "C", "origin": (50, 50), "duration": 2}],
                precedence=[("A", "C")])
-    bound = lambda_worst(_tables(d))
+    bound = lambda_worst(tables_of(d))
     planner = ItagsPlanner()
     names = ["s1", "f1"]
     for mask in range(1, 4 ** 3):

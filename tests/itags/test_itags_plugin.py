@@ -6,6 +6,7 @@ import itertools
 import math
 
 import pytest
+from itags_support import tables_of
 from pydantic import ValidationError
 
 from cemrs_core import Allocation, PlannerSpec
@@ -13,11 +14,9 @@ from cemrs_core.generate import sar_problem
 from cemrs_core.loader import load_scenario
 from cemrs_core.testing import assert_planner, check_planner, check_solution
 from cemrs_itags import plugin
-from cemrs_itags.motion import MotionPlanner
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.reference import optimum
-from cemrs_itags.tables import build_tables
 
 
 def test_the_plugin_registers_planner_itags_with_its_options() -> None:
@@ -68,7 +67,7 @@ def test_a_node_budget_of_one_still_returns_a_covering_plan() -> None:
 
 def test_the_reference_optimum_matches_brute_force_over_allocations() -> None:
     d = sar_problem(3, 3, seed=1)
-    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    tables = tables_of(d)
     ref = optimum(tables, ItagsOptions(), 30.0)
     assert ref.optimal and ref.schedule is not None
     planner = ItagsPlanner()

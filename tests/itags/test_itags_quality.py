@@ -3,17 +3,16 @@
 from __future__ import annotations
 
 import pytest
+from itags_support import tables_of
 
 from cemrs_core.generate import sar_problem
 from cemrs_core.loader import load_scenario
 from cemrs_core.testing import check_solution
 from cemrs_itags.completion import Completer
-from cemrs_itags.motion import MotionPlanner
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.reference import optimum
 from cemrs_itags.search import AllocationSearch
-from cemrs_itags.tables import build_tables
 
 
 def test_plain_itags_stops_at_the_first_goal() -> None:
@@ -34,7 +33,7 @@ def test_searching_past_the_first_goal_finds_the_shorter_plan(name: str) -> None
     assert better.feasible and check_solution(d, better) == []
     assert plain.makespan is not None and better.makespan is not None
     assert better.makespan < plain.makespan
-    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    tables = tables_of(d)
     best = optimum(tables, ItagsOptions(), 20.0)
     assert best.optimal and best.schedule is not None
     assert better.makespan <= best.schedule.makespan * 1.05
@@ -43,7 +42,7 @@ def test_searching_past_the_first_goal_finds_the_shorter_plan(name: str) -> None
 
 def test_the_solver_default_plan_is_never_worse_than_local_search_alone() -> None:
     for d in (load_scenario("sar-3"), sar_problem(4, 7, 6), sar_problem(6, 12, 1)):
-        tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+        tables = tables_of(d)
         search = AllocationSearch(tables, ItagsOptions())
         local = Completer(tables, search.coverage, search.prec, 20)
         solved = search.completer

@@ -7,15 +7,13 @@ import math
 import random
 
 import pytest
-from itags_support import domain
+from itags_support import domain, tables_of
 
 from cemrs_core.generate import sar_problem
 from cemrs_core.testing import check_solution
-from cemrs_itags.motion import MotionPlanner
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.scheduler import schedule
-from cemrs_itags.tables import build_tables
 from cemrs_itags.timing import forward_pass
 
 
@@ -48,7 +46,7 @@ def _brute_force(tables, coalitions, precedence) -> float:  # type: ignore[no-un
 @pytest.mark.parametrize("seed", range(8))
 def test_cp_sat_finds_the_best_orders(seed: int) -> None:
     d, coalitions = _random_case(seed)
-    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    tables = tables_of(d)
     exact = schedule(tables, coalitions, tables.precedence, ItagsOptions(), 0)
     assert exact.optimal and exact.schedule is not None
     assert exact.schedule.makespan == pytest.approx(_brute_force(tables, coalitions, tables.precedence),
@@ -57,7 +55,7 @@ def test_cp_sat_finds_the_best_orders(seed: int) -> None:
 
 def test_required_orders_are_kept_and_a_cycle_has_no_schedule() -> None:
     d, coalitions = _random_case(3)
-    tables = build_tables(d, MotionPlanner(d.map, 0, ItagsOptions()))
+    tables = tables_of(d)
     extra = [*tables.precedence, (4, 1)]
     exact = schedule(tables, coalitions, extra, ItagsOptions(), 0)
     assert exact.schedule is not None
