@@ -7,7 +7,6 @@ a robot with the time changes of its tasks, the speeds of a task's slowest membe
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -76,7 +75,7 @@ def timed_view(factor: Factor) -> dict[str, Any]:
     change = factor.change if factor.change is not None else 0.0
     return {
         "subject": factor.subject, "system": factor.system, "foil": factor.foil, "change": change,
-        "infinite": math.isinf(change), "critical": factor.critical,
+        "infinite": factor.infinite, "critical": factor.critical,
         "more": change > 0, "less": change < 0, "factor": factor,
     }
 
