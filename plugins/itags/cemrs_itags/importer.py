@@ -29,7 +29,7 @@ from cemrs_core.errors import ScenarioError
 from cemrs_core.gridmap import OccupancyGrid
 from cemrs_core.loader import parse_scenario
 from cemrs_itags.importer_fields import Fields, clean_name, unique_names
-from cemrs_itags.importer_map import MotionPlannerInfo, Moved, classify, find_map, free_bounds, grid_of, snap
+from cemrs_itags.importer_map import MotionPlannerInfo, Moved, classify, find_map, free_bounds, grid_of
 
 log = logging.getLogger("cemrs")
 
@@ -278,13 +278,14 @@ class _Converter:
         slots += [(f"tasks.{t['name']}.{key}", t, key) for t in tasks for key in ("origin", "destination") if key in t]
         for owner, holder, key in slots:
             p = (float(holder[key][0]), float(holder[key][1]))
-            moved_before = len(self.moved)
-            q = snap(grid, owner, p, self.moved)
+            q = grid.nearest_free(p)
             if q is None:
                 raise self.f.error("map", f"{grid.source}: the map has no free cell")
-            if len(self.moved) > moved_before and not self.move_points:
-                raise self.f.error(owner, f"[{p[0]:g}, {p[1]:g}] is not in the map's free region "
-                                          f"(nearest free cell [{q[0]:g}, {q[1]:g}])")
+            if q != p:
+                if not self.move_points:
+                    raise self.f.error(owner, f"[{p[0]:g}, {p[1]:g}] is not in the map's free region "
+                                              f"(nearest free cell [{q[0]:g}, {q[1]:g}])")
+                self.moved.append(Moved(owner, p, q))
             holder[key] = [q[0], q[1]]
 
 

@@ -108,14 +108,3 @@ def grid_of(fields: Fields, path: Path) -> OccupancyGrid:
         return load_grid(path)
     except ScenarioError as exc:  # name the problem file too
         raise fields.error("map", str(exc)) from None
-
-
-def snap(grid: OccupancyGrid, owner: str, p: Point, moved: list[Moved]) -> Point | None:
-    """p, or the nearest reachable free cell centre (recorded in ``moved``); None when the
-    map has no free cell at all."""
-    q = grid.nearest_free(p)
-    if q is None:
-        return None
-    if q != p:
-        moved.append(Moved(owner, p, q))
-    return q
