@@ -33,8 +33,6 @@ from cemrs_itags.importer_map import MotionPlannerInfo, Moved, classify, find_ma
 
 log = logging.getLogger("cemrs")
 
-Point = tuple[float, float]
-
 
 @dataclass(frozen=True)
 class Rename:
