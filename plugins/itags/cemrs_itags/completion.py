@@ -32,10 +32,9 @@ import numpy as np
 from cemrs_itags.fastsched import Coverage, FastSchedule, Precedence, fast_schedule
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.reference import optimum
-from cemrs_itags.tables import Tables
+from cemrs_itags.tables import EPS, Tables
 from cemrs_itags.timing import forward_pass
 
-EPS = 1e-9
 PASSES = 3  # local-search passes over the tasks, at most
 Coalitions = tuple[tuple[int, ...], ...]
 

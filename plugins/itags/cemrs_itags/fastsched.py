@@ -25,9 +25,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from cemrs_itags.tables import Tables
-
-EPS = 1e-9
+from cemrs_itags.tables import EPS, Tables
 
 
 @dataclass(frozen=True)

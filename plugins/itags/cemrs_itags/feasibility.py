@@ -26,9 +26,7 @@ from cemrs_core import (
     TraitDeficit,
 )
 from cemrs_core.solution import Infeasibility
-from cemrs_itags.tables import Tables
-
-EPS = 1e-9
+from cemrs_itags.tables import EPS, Tables
 
 
 def deficits(domain: Domain, task: int, robots: Sequence[int]) -> list[TraitDeficit]:

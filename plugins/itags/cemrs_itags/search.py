@@ -33,9 +33,8 @@ from cemrs_itags.completion import Completer
 from cemrs_itags.fastsched import Coverage, Precedence
 from cemrs_itags.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
 from cemrs_itags.options import ItagsOptions
-from cemrs_itags.tables import Tables
+from cemrs_itags.tables import EPS, Tables
 
-EPS = 1e-9
 Coalitions = tuple[tuple[int, ...], ...]
 
 

@@ -19,6 +19,7 @@ from cemrs_itags.paths import MotionPlan
 
 XY = tuple[float, float]
 INF = math.inf
+EPS = 1e-9  # every trait comparison: covered means provided + EPS >= required
 
 
 @dataclass
