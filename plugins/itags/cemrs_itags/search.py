@@ -29,13 +29,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cemrs_itags.completion import Completer
+from cemrs_itags.completion import Coalitions, Completer
 from cemrs_itags.fastsched import Coverage, Precedence
 from cemrs_itags.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.tables import EPS, Tables
-
-Coalitions = tuple[tuple[int, ...], ...]
 
 
 @dataclass
