@@ -39,7 +39,7 @@ def test_the_installed_pack_is_discovered_through_its_entry_point(de_env: dict[s
     plugins = {p["name"]: p for p in json.loads(result.stdout)["plugins"]}
     de = plugins["templates_de"]
     assert de["distribution"] == "cemrs-templates-de" and de["version"] == "0.1.0" and de["error"] is None
-    assert {"kind": "template pack", "name": "de"} in de["provides"]
+    assert ("template pack", "de") in [(p["kind"], p["name"]) for p in de["provides"]]
 
 
 def test_templates_de_words_the_same_factors_in_german(de_env: dict[str, str]) -> None:
