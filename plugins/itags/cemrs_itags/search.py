@@ -167,11 +167,12 @@ class AllocationSearch:
         out: list[_Node] = []
         for m in range(self.t.n_tasks):
             lacking = node.shortfall[m] > EPS
+            short = bool(lacking.any())
             current = node.coalitions[m]
-            if current and not lacking.any():
+            if current and not short:
                 continue
             for n in self.able[m]:
-                if n in current or (lacking.any() and not (self.Q[n][lacking] > 0).any()):
+                if n in current or (short and not (self.Q[n][lacking] > 0).any()):
                     continue
                 members = tuple(sorted((*current, n)))
                 coalitions = node.coalitions[:m] + (members,) + node.coalitions[m + 1:]
