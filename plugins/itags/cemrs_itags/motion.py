@@ -71,7 +71,7 @@ class _GroundPlanner:
             )
         route = self._roadmap.route(a, b)
         if route is not None:
-            return MotionPlan.through(tighten(route, fs.segment_free))
+            return self._tight(route)
         if self._reach is None:
             grid = getattr(fs, "occupancy", None)  # a grid map: its own cells
             self._reach = Reachability(FreeSpaceComponents(
@@ -80,8 +80,7 @@ class _GroundPlanner:
         if known is False:
             return None
         if known and self._reach.components.exact:  # a grid map: its cells give the path
-            points = self._reach.components.path(a, b)
-            return None if points is None else MotionPlan.through(tighten(points, fs.segment_free))
+            return self._tight(self._reach.components.path(a, b))
         points = rrt_connect(
             self._space, fs, a, b, self.seed,
             self.options.motion_time_limit, self.options.motion_restarts,
@@ -89,7 +88,11 @@ class _GroundPlanner:
         if points is None and known:  # the raster joins them: its own path
             points = self._reach.components.path(a, b)
         self._reach.record(a, b, points is not None)
-        return None if points is None else MotionPlan.through(tighten(points, fs.segment_free))
+        return self._tight(points)
+
+    def _tight(self, points: list[XY] | None) -> MotionPlan | None:
+        """``points`` pulled tight, or None when no way was found."""
+        return None if points is None else MotionPlan.through(tighten(points, self.free_space.segment_free))
 
 
 _GROUND: dict[tuple[str, int, ItagsOptions], _GroundPlanner] = {}
