@@ -133,7 +133,8 @@ class FoilApplication:
     original: Allocation
     allocation: Allocation
     orders: list[tuple[str, str]] = field(default_factory=list)  # (first, second)
-    already: list[str] = field(default_factory=list)  # questions that ask nothing new
+    already: list[str] = field(default_factory=list)  # why each of ``unchanged`` asks nothing new
+    unchanged: list[WhyNot | Why | Instead | Order] = field(default_factory=list)
 
     @property
     def changes_nothing(self) -> bool:
@@ -149,22 +150,30 @@ def apply_foils(
     """Apply the questions in order to A, exactly as asked.
 
     ``task_order`` holds (a, b) pairs where a finishes before b starts in S; an order
-    question already true there asks nothing new. A question whose premise is false
-    ("instead of r1" when r1 does not do t) is a FoilError.
+    question already true there asks nothing new. A question naming an unknown robot or
+    task, an order of a task before itself, or one whose premise is false ("instead of
+    r1" when r1 does not do t) is a FoilError.
     """
     a = allocation
     orders: list[tuple[str, str]] = []
     already: list[str] = []
+    unchanged: list[WhyNot | Why | Instead | Order] = []
     before_in_s = set(task_order)
+
+    def nothing_new(q: WhyNot | Why | Instead | Order, why: str) -> None:
+        already.append(why)
+        unchanged.append(q)
+
     for q in foils:
+        _check_names(domain, q)
         if isinstance(q, WhyNot):
             if q.robot in a.coalition(q.task):
-                already.append(f"{q.robot} is already assigned to {q.task}")
+                nothing_new(q, f"{q.robot} is already assigned to {q.task}")
             else:
                 a = a.with_robot(q.task, q.robot, domain)
         elif isinstance(q, Why):
             if q.robot not in a.coalition(q.task):
-                already.append(f"{q.robot} is not assigned to {q.task}")
+                nothing_new(q, f"{q.robot} is not assigned to {q.task}")
             else:
                 a = a.without_robot(q.task, q.robot, domain)
         elif isinstance(q, Instead):
@@ -180,8 +189,24 @@ def apply_foils(
             else:
                 a = a.without_robot(q.task, q.replaced, domain).with_robot(q.task, q.by, domain)
         else:
+            if q.first == q.second:
+                raise FoilError(f"foil {q.question()!r}: a task cannot come before itself")
             if (q.first, q.second) in before_in_s:
-                already.append(f"{q.first} already comes before {q.second}")
+                nothing_new(q, f"{q.first} already comes before {q.second}")
             else:
                 orders.append((q.first, q.second))
-    return FoilApplication(original=allocation, allocation=a, orders=orders, already=already)
+    return FoilApplication(original=allocation, allocation=a, orders=orders, already=already, unchanged=unchanged)
+
+
+def _check_names(domain: Domain, q: WhyNot | Why | Instead | Order) -> None:
+    """Questions built in code (not parsed) may name what does not exist."""
+    if isinstance(q, WhyNot | Why):
+        names = [(q.robot, "robot"), (q.task, "task")]
+    elif isinstance(q, Instead):
+        names = [(q.task, "task"), (q.replaced, "robot"), (q.by, "robot")]
+    else:
+        names = [(q.first, "task"), (q.second, "task")]
+    for name, what in names:
+        index = domain.robot_index if what == "robot" else domain.task_index
+        if name not in index:
+            raise FoilError(f"foil {q.question()!r}: unknown {what} '{name}'; {what}s: {', '.join(index)}")

@@ -202,3 +202,9 @@ def describe_reason(reason: TraitDeficit | EmptyCoalition | PrecedenceViolation 
     if isinstance(reason, PrecedenceViolation):
         return f"{reason.before} must finish before {reason.after} starts"
     return f"{reason.robot} has no path from {list(reason.from_)} to {list(reason.to)}"
+
+
+def task_order(solution: Solution, eps: float = 1e-6) -> list[tuple[str, str]]:
+    """Every pair (a, b) of tasks where a finishes before b starts (within ``eps`` seconds)."""
+    tasks = sorted(solution.tasks.items())
+    return [(a, b) for a, pa in tasks for b, pb in tasks if a != b and pa.finish <= pb.start + eps]

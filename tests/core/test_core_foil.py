@@ -103,3 +103,22 @@ def test_allocation_matrix_round_trip(sar):
     assert m.shape == (7, 4) and m.sum() == 3 and m[0, 0] == 1 and m[0, 1] == 1
     assert Allocation.from_matrix(m, sar) == a
     assert a.coalition("D1") == ("dumptruck1", "firetruck1")  # domain robot order
+
+
+def test_questions_built_in_code_are_checked_too(sar):
+    a = alloc(sar, D1=["firetruck1"])
+    with pytest.raises(FoilError, match="unknown robot 'robot9'; robots: dumptruck1"):
+        apply_foils(sar, a, [WhyNot(robot="robot9", task="D1")])
+    with pytest.raises(FoilError, match="unknown task 'Z1'; tasks: D1"):
+        apply_foils(sar, a, [Order(first="Z1", second="D1")])
+    with pytest.raises(FoilError, match="cannot come before itself"):
+        apply_foils(sar, a, [Order(first="D1", second="D1")])
+
+
+def test_the_questions_that_ask_nothing_new_are_listed(sar):
+    a = alloc(sar, D1=["firetruck1"])
+    asked = [WhyNot(robot="firetruck1", task="D1"), WhyNot(robot="ambulance1", task="D1"),
+             Why(robot="dumptruck1", task="D2")]
+    applied = apply_foils(sar, a, asked)
+    assert applied.unchanged == [asked[0], asked[2]]
+    assert applied.already == ["firetruck1 is already assigned to D1", "dumptruck1 is not assigned to D2"]

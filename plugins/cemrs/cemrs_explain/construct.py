@@ -8,16 +8,10 @@ from dataclasses import dataclass, field
 from cemrs_core.domain import Domain
 from cemrs_core.foil import FoilApplication, apply_foils
 from cemrs_core.protocols import Planner, Question
-from cemrs_core.solution import Infeasibility, Solution
+from cemrs_core.solution import Infeasibility, Solution, task_order
 from cemrs_explain.feasibility import coverage_causes, merge, precedence_causes
 
 EPS = 1e-6  # seconds: a task that finishes this close to another's start is before it
-
-
-def order_in(solution: Solution) -> list[tuple[str, str]]:
-    """Every pair (a, b) of tasks where a finishes before b starts in the solution."""
-    tasks = sorted(solution.tasks.items())
-    return [(a, b) for a, pa in tasks for b, pb in tasks if a != b and pa.finish <= pb.start + EPS]
 
 
 @dataclass
@@ -41,9 +35,8 @@ def construct(domain: Domain, system: Solution, foils: Sequence[Question],
 
     A foil that changes nothing gives S' = S without asking the planner again.
     """
-    before = order_in(system)
-    application = apply_foils(domain, system.alloc(domain), foils, before)
-    unchanged = asked_nothing_new(domain, system, foils, before)
+    application = apply_foils(domain, system.alloc(domain), foils, task_order(system, EPS))
+    unchanged = application.unchanged
     if application.changes_nothing:
         return FoilSolution(application, system, None, unchanged=unchanged)
     own = merge(coverage_causes(domain, application.allocation),
@@ -64,16 +57,3 @@ def construct(domain: Domain, system: Solution, foils: Sequence[Question],
     if attempt.feasible and not causes:
         return FoilSolution(application, attempt, attempt, unchanged=unchanged)
     return FoilSolution(application, None, attempt, causes, unchanged)
-
-
-def asked_nothing_new(domain: Domain, system: Solution, foils: Sequence[Question],
-                      before: Sequence[tuple[str, str]]) -> list[Question]:
-    """The questions that change neither A' nor the orders when applied in their turn."""
-    out: list[Question] = []
-    prev = apply_foils(domain, system.alloc(domain), [], before)
-    for i, q in enumerate(foils):
-        cur = apply_foils(domain, system.alloc(domain), foils[: i + 1], before)
-        if cur.allocation == prev.allocation and cur.orders == prev.orders:
-            out.append(q)
-        prev = cur
-    return out

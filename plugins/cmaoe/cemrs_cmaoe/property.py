@@ -23,9 +23,8 @@ import networkx as nx
 import numpy as np
 
 from cemrs_core.domain import Domain
-from cemrs_core.errors import FoilError
 from cemrs_core.foil import FoilApplication, Instead, Order, Why, WhyNot, apply_foils
-from cemrs_core.solution import Allocation, Solution
+from cemrs_core.solution import Allocation, Solution, task_order
 
 Question = WhyNot | Why | Instead | Order
 EPS = 1e-6  # seconds: a task finishing this close to another's start comes before it
@@ -86,28 +85,6 @@ class Property:
         }
 
 
-def order_in(solution: Solution) -> list[tuple[str, str]]:
-    """Every pair (a, b) of tasks where a finishes before b starts in the solution."""
-    tasks = sorted(solution.tasks.items())
-    return [(a, b) for a, pa in tasks for b, pb in tasks if a != b and pa.finish <= pb.start + EPS]
-
-
-def _check_names(domain: Domain, q: Question) -> None:
-    robots = [r.name for r in domain.robots]
-    tasks = [t.name for t in domain.tasks]
-    names: list[tuple[str, str]]
-    if isinstance(q, WhyNot | Why):
-        names = [(q.robot, "robot"), (q.task, "task")]
-    elif isinstance(q, Instead):
-        names = [(q.task, "task"), (q.replaced, "robot"), (q.by, "robot")]
-    else:
-        names = [(q.first, "task"), (q.second, "task")]
-    for name, what in names:
-        valid = robots if what == "robot" else tasks
-        if name not in valid:
-            raise FoilError(f"foil {q.question()!r}: unknown {what} '{name}'; {what}s: {', '.join(valid)}")
-
-
 def _entries(q: WhyNot | Why | Instead) -> list[tuple[tuple[str, str], int]]:
     """The (task, robot) entries a question fixes, each with the value it asks for."""
     if isinstance(q, WhyNot):
@@ -125,21 +102,18 @@ def property_of(
     Raises ``FoilError`` as CE-MRS does: unknown names, "instead of r1" when r1 does not
     do t, a robot replaced by itself, an order of a task before itself.
     """
+    alloc = system.alloc(domain)
+    application = apply_foils(domain, alloc, questions, task_order(system, EPS))  # checks names first
     fixed: dict[tuple[str, str], int] = {}
     orders: list[tuple[str, str]] = []
     for q in questions:
-        _check_names(domain, q)
         if isinstance(q, Order):
-            if q.first == q.second:
-                raise FoilError(f"foil {q.question()!r}: a task cannot come before itself")
             if (q.first, q.second) not in orders:
                 orders.append((q.first, q.second))
             continue
         for key, value in _entries(q):
             fixed.pop(key, None)  # re-inserted, so ``fixed`` follows the last question on it
             fixed[key] = value
-    alloc = system.alloc(domain)
-    application = apply_foils(domain, alloc, questions, order_in(system))
     prop = Property(fixed=tuple((t, r, v) for (t, r), v in fixed.items()), orders=tuple(orders))
     direct = Allocation.from_matrix(prop.apply(domain, alloc.matrix(domain)), domain)
     if direct != application.allocation:  # the two readings of the questions must agree
