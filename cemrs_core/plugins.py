@@ -65,7 +65,8 @@ class Plugins:
     pm: pluggy.PluginManager
     sources: dict[str, tuple[str, str]] = field(default_factory=dict)  # plugin -> (dist, version)
     failures: list[PluginInfo] = field(default_factory=list)
-    _cache: dict[str, dict[str, Any]] = field(default_factory=dict)
+    _cache: dict[str, dict[str, Any]] = field(default_factory=dict)  # kind -> name -> spec
+    _owners: dict[str, dict[str, str]] = field(default_factory=dict)  # kind -> name -> plugin
 
     # --- construction ------------------------------------------------------------
     @classmethod
@@ -116,11 +117,13 @@ class Plugins:
             raise PluginError(f"plugin '{name}' from {distribution}: {exc}") from None
         self.sources[name] = (distribution, version)
         self._cache.clear()
+        self._owners.clear()
 
     def unregister(self, name: str) -> None:
         self.pm.unregister(name=name)
         self.sources.pop(name, None)
         self._cache.clear()
+        self._owners.clear()
 
     # --- collection --------------------------------------------------------------
     def _specs(self, kind: str) -> dict[str, Any]:
@@ -144,12 +147,12 @@ class Plugins:
                 found[spec.name] = spec
                 owner[spec.name] = impl.plugin_name
         self._cache[kind] = found
-        self._cache[kind + ":owner"] = owner
+        self._owners[kind] = owner
         return found
 
     def owner(self, kind: str, name: str) -> str:
         self._specs(kind)
-        return str(self._cache[kind + ":owner"][name])
+        return self._owners[kind][name]
 
     def names(self, kind: str) -> list[str]:
         return sorted(self._specs(kind))
@@ -219,7 +222,7 @@ class Plugins:
             provides: list[tuple[str, str]] = []
             for kind in KINDS:
                 specs = self._specs(kind)
-                provides += [(kind, n) for n in sorted(specs) if self._cache[kind + ":owner"][n] == name]
+                provides += [(kind, n) for n in sorted(specs) if self._owners[kind][n] == name]
             out.append(PluginInfo(name, dist, version, hooks, tuple(provides)))
         return out + list(self.failures)
 
