@@ -3,7 +3,9 @@
 A planner with a time limit must not spend minutes on the visibility graph of a huge map:
 ``ShortestPaths`` calls ``check_deadline`` between blocks of its work, so the limit holds
 there too. A context variable carries it, so no signature between the planner and the
-path solver has to change.
+path solver has to change. A block inside another keeps the earlier of the two deadlines,
+so an explainer's time limit holds through the planner calls it makes, even a planner that
+sets its own (ITAGS and exact do).
 """
 
 from __future__ import annotations
@@ -23,7 +25,11 @@ class PathsTimeout(Exception):
 @contextlib.contextmanager
 def paths_deadline(deadline: float | None) -> Iterator[None]:
     """Path searches in this block stop with ``PathsTimeout`` once ``time.perf_counter()``
-    passes ``deadline`` (None: no deadline)."""
+    passes ``deadline`` (None: no deadline of its own), or an enclosing block's deadline
+    if that is earlier: an inner block never extends an outer one."""
+    outer = _DEADLINE.get()
+    if outer is not None and (deadline is None or outer < deadline):
+        deadline = outer
     token = _DEADLINE.set(deadline)
     try:
         yield
