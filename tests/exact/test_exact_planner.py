@@ -1,5 +1,6 @@
 """The exact planner as a user sees it: never worse than its hint, an honest gap, foils kept,
-the same plan for the same seed, and a note instead of a hint when itags is missing."""
+the same plan for the same seed, a note instead of a hint when itags is missing, and a
+time limit that holds for the whole call."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import json
 
 import pytest
 
+from cemrs_core.generate import sar_problem
 from cemrs_core.loader import load_scenario
 from cemrs_core.plugin import Allocation, OptionError, Plugins, TraitDeficit
 from cemrs_core.testing import check_solution
@@ -77,3 +79,25 @@ def test_the_same_seed_and_a_deterministic_budget_give_the_same_plan() -> None:
     options = ExactOptions(time_limit=600, deterministic_time=0.2)
     a, b = ExactPlanner(options, seed=3).plan(d), ExactPlanner(options, seed=3).plan(d)
     assert json.dumps(a.to_json()) == json.dumps(b.to_json())
+
+
+def test_time_limit_bounds_the_paths_of_a_huge_map_too() -> None:
+    # 437 obstacles (1,748 corners), as ITAGS's test: their visibility graph alone takes
+    # minutes on two cores. The limit holds for the whole call, and the cause names it.
+    domain = sar_problem(50, 100, 11)
+    planner = ExactPlanner(ExactOptions(time_limit=1.0))
+    s = planner.plan(domain)
+    assert not s.feasible and [c.model_dump() for c in s.causes] == [
+        {"kind": "search_limit", "what": "time", "limit": 1.0}]
+    assert s.stats["search_limit"] == "time" and s.stats["plan_seconds"] < 1.0 + 5  # near the limit
+    everyone = Allocation({t.name: [r.name for r in domain.robots] for t in domain.tasks}, domain)
+    again = planner.complete(domain, everyone)  # a foil's completion: the same limit, A' kept
+    assert again.causes == s.causes and again.alloc(domain) == everyone
+    assert again.stats["plan_seconds"] < 1.0 + 5
+
+
+def test_the_options_have_upper_limits() -> None:
+    assert ExactOptions.model_validate({"time_limit": "86400", "resolution": "1e-6"}).time_limit == 86400
+    for key, value in [("time_limit", "86401"), ("resolution", "1e-300"), ("complete_time_limit", "3601")]:
+        with pytest.raises(OptionError, match=key):
+            Plugins.load().planner("exact", {key: value})

@@ -7,6 +7,12 @@ its ``deterministic_time`` or the ``time_limit`` runs out. The best plan found (
 when CP-SAT finds nothing better) is timed by ``schedule_allocation`` from its allocation
 and each robot's order, so it keeps the core's timing semantics exactly; ``stats.gap`` is
 (makespan - lower bound) / makespan, 0 when the optimum is proven.
+
+``time_limit`` bounds the whole call (issue 14): the map's shortest paths are found under
+the core's ``paths_deadline``, a hint planner with a ``time_limit`` option gets at most
+the time left, and CP-SAT only what the hint leaves. When the paths (or the hint) take
+all of it before any plan exists, the answer is infeasible with a ``search_limit`` cause
+of kind ``time``; with a plan in hand it is the best plan so far.
 """
 
 from __future__ import annotations
@@ -24,12 +30,15 @@ from cemrs_core.plugin import (
     Allocation,
     Domain,
     OptionError,
+    PathsTimeout,
     Planner,
     PluginError,
     Plugins,
+    SearchLimit,
     ShortestPaths,
     Solution,
     covers,
+    paths_deadline,
     schedule_allocation,
 )
 from cemrs_exact.model import JointModel, add_hint, build, candidates, solution_of
@@ -39,16 +48,30 @@ from cemrs_exact.travel import Travel, travel_of
 _PLUGINS: dict[tuple[str, ...], Plugins] = {}  # per set of disabled entry points, loaded once
 
 
-def _planner(name: str, seed: int) -> Planner:
+def _planner(name: str, seed: int, seconds: float) -> Planner:
     """Planner ``name`` from the plugin manager: first with only the entry point of that
     name loaded (importing every plugin costs seconds), else with every one the user has
-    not disabled. Raises ``PluginError`` when none provides it."""
+    not disabled; with at most ``seconds`` of ``time_limit`` if it has that option.
+    Raises ``PluginError`` when none provides it."""
     off = [n.strip() for n in os.environ.get("CEMRS_DISABLE_PLUGINS", "").split(",") if n.strip()]
     others = [ep.name for ep in md.entry_points(group="cemrs") if ep.name != name]
     try:
-        return _loaded(sorted({*off, *others})).planner(name, seed=seed)
+        return _made(_loaded(sorted({*off, *others})), name, seed, seconds)
     except PluginError:
-        return _loaded(sorted(set(off))).planner(name, seed=seed)
+        return _made(_loaded(sorted(set(off))), name, seed, seconds)
+
+
+def _made(plugins: Plugins, name: str, seed: int, seconds: float) -> Planner:
+    """The planner with its own options, but its ``time_limit`` (if its options have one)
+    cut to ``seconds`` when that is shorter: a hint that ends in time plans as it did."""
+    planner = plugins.planner(name, seed=seed)
+    own = getattr(getattr(planner, "options", None), "time_limit", None)
+    if isinstance(own, int | float) and not isinstance(own, bool) and seconds < own:
+        try:
+            return plugins.planner(name, {"time_limit": repr(max(seconds, 1e-3))}, seed=seed)
+        except OptionError:  # a range of its own refuses it: its default, under the paths deadline
+            return planner
+    return planner
 
 
 def _loaded(disable: list[str]) -> Plugins:
@@ -69,19 +92,29 @@ class ExactPlanner:
     def plan(self, domain: Domain) -> Solution:
         clock = time.perf_counter()
         opts = self.options
-        paths = ShortestPaths(domain.map)
-        travel = travel_of(domain, paths)
+        deadline = clock + opts.time_limit
         stats: dict[str, Any] = {}
         team = Allocation({t.name: [r.name for r in domain.robots] for t in domain.tasks}, domain)
-        if any(not covers(domain.Q, domain.Y[m], candidates(domain, travel, m)) for m in range(travel.n_tasks)):
-            return _done(schedule_allocation(domain, team, paths=paths), stats, clock)  # the team's own causes
-        hint = self._hint(domain, paths, stats)
+        try:  # time_limit bounds the whole call: the paths of a huge map and the hint too
+            with paths_deadline(deadline):
+                paths = ShortestPaths(domain.map)
+                travel = travel_of(domain, paths)
+                if any(not covers(domain.Q, domain.Y[m], candidates(domain, travel, m))
+                       for m in range(travel.n_tasks)):
+                    return _done(schedule_allocation(domain, team, paths=paths), stats, clock)  # the team's causes
+                hint = self._hint(domain, paths, stats, deadline - time.perf_counter())
+        except PathsTimeout:
+            return self._out_of_time(domain, stats, clock)
+        left = deadline - time.perf_counter()
+        if left <= 0:  # the hint took it all: it is the plan, or there is none
+            return _done(hint, _limited(stats, opts.time_limit), clock) if hint is not None else \
+                self._out_of_time(domain, stats, clock)
         precedence = [(domain.task_index[a], domain.task_index[b]) for a, b in domain.precedence]
         horizon = hint.makespan if hint is not None and hint.makespan is not None else _horizon(travel)
         jm = build(domain, travel, None, precedence, opts.resolution, horizon)
         if hint is not None:
             add_hint(jm, *_indexed(domain, hint))
-        left = opts.time_limit - (time.perf_counter() - clock)
+        left = deadline - time.perf_counter()
         best = self._solve(domain, jm, paths, (), hint, opts.deterministic_time, left, stats)
         if best is None:
             return _done(schedule_allocation(domain, team, paths=paths), stats, clock)
@@ -89,38 +122,53 @@ class ExactPlanner:
 
     def complete(self, domain: Domain, allocation: Allocation,
                  orders: Sequence[tuple[str, str]] | None = None) -> Solution:
-        """S' for ``allocation`` exactly as given, its robots' orders chosen by CP-SAT."""
+        """S' for ``allocation`` exactly as given, its robots' orders chosen by CP-SAT.
+
+        ``time_limit`` bounds this call too (the paths); CP-SAT gets ``complete_time_limit``
+        or what is left of it, whichever is less."""
         clock = time.perf_counter()
+        deadline = clock + self.options.time_limit
         asked = list(orders or [])
-        paths = ShortestPaths(domain.map)
-        listed = schedule_allocation(domain, allocation, asked, paths=paths)  # the causes, or a first plan
         stats: dict[str, Any] = {}
-        if not listed.feasible or listed.makespan is None:
-            return _done(listed, stats, clock)
-        travel = travel_of(domain, paths)
+        try:
+            with paths_deadline(deadline):
+                paths = ShortestPaths(domain.map)
+                listed = schedule_allocation(domain, allocation, asked, paths=paths)  # the causes, or a first plan
+                if not listed.feasible or listed.makespan is None:
+                    return _done(listed, stats, clock)
+                travel = travel_of(domain, paths)
+        except PathsTimeout:
+            return self._out_of_time(domain, stats, clock, allocation)
+        wall = min(self.options.complete_time_limit, deadline - time.perf_counter())
+        if wall <= 0:  # the list schedule is the best plan so far
+            return _done(listed, _limited(stats, self.options.time_limit), clock)
         coalitions, routes, starts = _indexed(domain, listed)
         precedence = [(domain.task_index[a], domain.task_index[b]) for a, b in [*domain.precedence, *asked]]
         jm = build(domain, travel, coalitions, precedence, self.options.resolution, listed.makespan)
         add_hint(jm, coalitions, routes, starts)
-        best = self._solve(domain, jm, paths, asked, listed, self.options.complete_deterministic_time,
-                           self.options.complete_time_limit, stats)
+        wall = min(wall, deadline - time.perf_counter())  # building the model took some too
+        best = self._solve(domain, jm, paths, asked, listed, self.options.complete_deterministic_time, wall, stats)
         return _done(best or listed, stats, clock)
 
-    def _hint(self, domain: Domain, paths: ShortestPaths, stats: dict[str, Any]) -> Solution | None:
-        """The hint planner's plan, timed on the exact paths (None: no hint)."""
+    def _hint(self, domain: Domain, paths: ShortestPaths, stats: dict[str, Any],
+              seconds: float) -> Solution | None:
+        """The hint planner's plan within ``seconds``, timed on the exact paths (None: no hint)."""
         name = self.options.hint.strip().lower()
         if not name:
             stats["hint"] = "none"
             return None
         if name == "exact":
             raise OptionError("exact: hint must name another planner (or '' for none), not exact itself")
+        if seconds <= 0:
+            stats["hint"] = "none (no time left)"
+            return None
         try:
-            planner = _planner(name, self.seed)
+            planner = _planner(name, self.seed, seconds)
         except PluginError as exc:  # not installed (or disabled): CP-SAT starts alone
             stats["hint"] = f"none ({' '.join(str(exc).split())})"
             return None
         began = time.perf_counter()
-        found = planner.plan(domain)
+        found = planner.plan(domain)  # under the caller's paths_deadline: it cannot extend it
         stats["hint"], stats["hint_seconds"] = name, time.perf_counter() - began
         if not found.feasible:
             return None
@@ -129,6 +177,15 @@ class ExactPlanner:
         if timed.makespan is not None:
             stats["hint_makespan"] = timed.makespan
         return timed if timed.feasible else None
+
+    def _out_of_time(self, domain: Domain, stats: dict[str, Any], clock: float,
+                     asked: Allocation | None = None) -> Solution:
+        """No plan: the paths (and the hint) took the whole time limit; a completion keeps
+        the allocation it was asked for."""
+        limit = self.options.time_limit
+        shown = asked.as_dict() if asked is not None else {t.name: [] for t in domain.tasks}
+        out = Solution(feasible=False, makespan=None, allocation=shown, causes=[SearchLimit(what="time", limit=limit)])
+        return _done(out, _limited(stats, limit), clock)
 
     def _solve(self, domain: Domain, jm: JointModel, paths: ShortestPaths, orders: Sequence[tuple[str, str]],
                fallback: Solution | None, deterministic: float, wall: float, stats: dict[str, Any]
@@ -181,6 +238,12 @@ def _horizon(travel: Travel) -> float:
         slow = [travel.work[m] + travel.ground_len[m] / v for v in travel.speed if math.isfinite(travel.ground_len[m])]
         total += max(hops, default=0.0) + max([*own, *slow], default=travel.work[m])
     return total
+
+
+def _limited(stats: dict[str, Any], limit: float) -> dict[str, Any]:
+    """The stats of a call the time limit stopped, as ITAGS words them."""
+    stats.update(search_limit="time", search_limit_value=limit)
+    return stats
 
 
 def _done(solution: Solution, stats: dict[str, Any], clock: float) -> Solution:
