@@ -7,7 +7,7 @@ candidate allocation with an uncovered task is discarded without scheduling it.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from itertools import combinations
 
 import numpy as np
@@ -18,14 +18,17 @@ from cemrs_core.plugin import EPS, Domain, covers
 class Coverage:
     """Coverage tests for one domain, with a count of the coalitions examined."""
 
-    def __init__(self, domain: Domain) -> None:
+    def __init__(self, domain: Domain, tick: Callable[[], None] | None = None) -> None:
         self.domain = domain
         self._q = np.asarray(domain.Q, dtype=float)
         self._y = np.asarray(domain.Y, dtype=float)
         self.examined = 0  # coalitions whose coverage was tested
+        self._tick = tick  # called every 1024 tests: the time limit holds in a long enumeration
 
     def covers(self, task: int, robots: Sequence[int]) -> bool:
         self.examined += 1
+        if self._tick is not None and not self.examined % 1024:
+            self._tick()
         return covers(self._q, self._y[task], robots)
 
     def uncovered(self, matrix: np.ndarray) -> list[int]:

@@ -8,7 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field
 class CmaoeOptions(BaseModel):
     """Bounds of the search for S'. Within them the search is exact (see the docs)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     max_repairs: int | None = Field(
         None, ge=0,
@@ -22,4 +22,10 @@ class CmaoeOptions(BaseModel):
     max_allocations: int = Field(
         2_000_000, ge=1,
         description="most coalitions whose coverage is tested (with Q and Y*) while enumerating",
+    )
+    time_limit: float = Field(
+        60.0, gt=0, le=86_400,
+        description=("wall-clock seconds for the whole answer, the planner's completions included: "
+                     "past it the search stops as at a bound, with the best S' found so far; an answer "
+                     "refused when P's direct application itself was not completed in time"),
     )

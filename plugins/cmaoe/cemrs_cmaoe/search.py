@@ -24,6 +24,10 @@ increasing number of additions, schedules each, and stops at the first number wi
 feasible candidate after scheduling all candidates of that number. With a motion failure
 of robot r on task t it bans the pair (M3: no feasible allocation puts r on t; this only
 skips candidates, and ends the search when P itself puts r on t).
+
+``time_limit`` stops the search like the other bounds (the best S' found so far, ``bound``
+``time_limit=N s reached``); when not even the direct application was completed in time
+there is no answer, and the search raises ``CemrsError`` naming the limit.
 """
 
 from __future__ import annotations
@@ -37,7 +41,8 @@ import numpy as np
 from cemrs_cmaoe.coverage import Coverage
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import Property
-from cemrs_core.plugin import Allocation, Domain, NoMotionPlan, Planner, Solution
+from cemrs_cmaoe.timelimit import Deadline, OutOfTime
+from cemrs_core.plugin import Allocation, CemrsError, Domain, NoMotionPlan, Planner, Solution
 
 Pair = tuple[int, int]  # (task index, robot index)
 
@@ -86,7 +91,8 @@ class _Search:
         self.options = options
         self.prop = prop
         self.orders = list(prop.orders) or None
-        self.cov = Coverage(domain)
+        self.deadline = Deadline(options.time_limit)
+        self.cov = Coverage(domain, self.deadline.check)
         self.a = system.alloc(domain).matrix(domain)
         self.a0 = prop.apply(domain, self.a)
         self.fixed = prop.fixed_mask(domain)
@@ -96,12 +102,13 @@ class _Search:
         self.banned: set[Pair] = set()
         self.caveats: list[str] = []
         self.direct: Solution | None = None
+        self.found: list[tuple[float, tuple[Pair, ...], Solution]] = []
 
     # --- the planner --------------------------------------------------------------
     def schedule(self, matrix: np.ndarray) -> Solution:
         self.scheduled += 1
-        solution = self.planner.complete(self.domain, Allocation.from_matrix(matrix, self.domain),
-                                         self.orders)
+        allocation = Allocation.from_matrix(matrix, self.domain)
+        solution = self.deadline.run(lambda: self.planner.complete(self.domain, allocation, self.orders))
         if not isinstance(solution, Solution):
             raise TypeError(f"complete() returned {type(solution).__name__}, not a Solution")
         return solution
@@ -201,8 +208,19 @@ class _Search:
 
     # --- the search ---------------------------------------------------------------
     def run(self) -> SearchResult:
+        try:
+            self.direct = self.schedule(self.a0)
+        except OutOfTime:  # nothing to answer with: a refusal (exit status 2 from the CLI)
+            raise CemrsError(f"cmaoe stopped at its time limit (time_limit={self.options.time_limit:g} s) "
+                             "before the planner completed the direct application of P") from None
+        try:
+            return self._search()
+        except OutOfTime:  # as at max_schedules: the best of the level being searched, if any
+            return self._bounded(self.deadline.bound, min(self.found, default=None, key=_key), True)
+
+    def _search(self) -> SearchResult:
         d = self.domain
-        self.direct = self.schedule(self.a0)
+        assert self.direct is not None
         cycle = self.prop.precedence_conflict(d)
         if cycle is not None:
             path = " -> ".join([*cycle, cycle[0]])
@@ -240,7 +258,7 @@ class _Search:
             if opts.max_repairs is not None and k > opts.max_repairs:
                 return self._bounded(f"max_repairs={opts.max_repairs} reached before a feasible "
                                      "candidate was found", None, False)
-            found: list[tuple[float, tuple[Pair, ...], Solution]] = []
+            found = self.found = []  # the feasible candidates of this level (kept for the time limit)
             for parts in compositions(k, caps):
                 lists = []
                 for i, size in enumerate(parts):
