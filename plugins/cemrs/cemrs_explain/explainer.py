@@ -1,7 +1,10 @@
 """The CE-MRS explainer: foil solution, feasibility, comparison, critical factors, text.
 
 It works only through the context's planner, comparator, filter and renderer, so each
-of them can be swapped for another plugin.
+of them can be swapped for another plugin. ``time_limit`` bounds the whole answer, the
+planner calls for the foil and for the nearest plan included (``timelimit.py``): out of
+time before S' is known, the answer is a refusal naming the limit; during the nearest
+plan's search, the answer stands with the nearest plan found so far (``exact`` false).
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ from cemrs_explain.claims import claims_of
 from cemrs_explain.construct import FoilSolution, construct
 from cemrs_explain.nearest import Nearest, nearest_foil
 from cemrs_explain.nearest_view import compare, nearest_details, nearest_values
+from cemrs_explain.timelimit import TIME_LIMIT, Deadline, OutOfTime, TimedPlanner
 from cemrs_explain.views import (
     capability_view,
     infeasibility_views,
@@ -53,18 +57,26 @@ class CemrsExplainer:
     what held a task whose start moved beyond Z; ``style="paper"`` words only what the
     paper's Table III does. ``nearest`` searches, for an infeasible A', the nearest
     feasible allocation that keeps the questions and compares it with S (the detailed
-    text words it; the JSON carries it in both styles).
+    text words it; the JSON carries it in both styles). ``time_limit``: wall-clock seconds
+    for the whole answer (see the module docstring).
     """
 
-    def __init__(self, style: str = "detailed", nearest: bool = True) -> None:
+    def __init__(self, style: str = "detailed", nearest: bool = True, time_limit: float = TIME_LIMIT) -> None:
         self.style = style
         self.nearest = nearest
+        self.time_limit = time_limit
 
     def explain(self, domain: Domain, system: Solution, questions: Sequence[Question],
                 context: ExplainContext) -> Explanation:
         if not system.feasible or system.makespan is None:
             raise CemrsError("the system's solution is infeasible: nothing to contrast a foil with")
-        built = construct(domain, system, questions, context.planner)
+        deadline = Deadline(self.time_limit)
+        planner = TimedPlanner(context.planner, deadline)
+        try:
+            built = construct(domain, system, questions, planner)
+        except OutOfTime as exc:  # no S', no answer: a refusal (exit status 2 from the CLI)
+            raise CemrsError(f"cemrs {exc} before the planner completed the foil's allocation A' "
+                             "into S'") from None
         factors: list[Factor] = []
         if built.solution is not None and not built.application.changes_nothing:
             found = context.comparator.compare(domain, system, built.solution)
@@ -75,7 +87,7 @@ class CemrsExplainer:
         near_factors: list[Factor] = []
         if self.nearest and values["case"] == "infeasible":
             start = time.perf_counter()
-            near = nearest_foil(domain, system, questions, built.application, context.planner)
+            near = nearest_foil(domain, system, questions, built.application, planner, deadline=deadline)
             near_factors = compare(domain, system, near, context)
             stats = {"nearest_completes": near.completes, "nearest_seconds": time.perf_counter() - start}
             if self.style != "paper":  # Table III's wording stays the paper's

@@ -18,7 +18,8 @@ planner contract, adding back a pair that A' has keeps a feasible X feasible (S 
 or it is banned once the planner names it unreachable) and removing a robot its task does
 not need does too, so a closest X is A' plus, per task A' leaves uncovered, an irredundant
 set of added robots. Those candidates are completed by increasing number of additions
-until one is feasible, within ``budget`` completes.
+until one is feasible, within ``budget`` completes and the answer's ``deadline`` (then the
+best found so far, ``exact`` false, ``reason`` naming the time limit).
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ from cemrs_core.plugin import (
     find_cycle,
     precedence_causes,
 )
+from cemrs_explain.timelimit import Deadline, OutOfTime
 
 BUDGET = 300  # completes; a 4 x 7 search needs a handful (docs/explainer-cemrs.md)
 EPS = 1e-6  # seconds: makespans this close tie; a finish this close to a start is before it
@@ -74,8 +76,9 @@ class Nearest:
     orders: list[tuple[str, str]] = field(default_factory=list)  # the asked orders it keeps
     dropped: list[Dropped] = field(default_factory=list)
     completes: int = 0
-    exact: bool = True  # False when the budget stopped the search
-    reason: str | None = None
+    exact: bool = True  # False when the budget or the time limit stopped the search
+    reason: str | None = None  # why there is none; or, found, that the time limit stopped it
+    stopped: str | None = None  # "stopped at its time limit (N s)" when it did
 
     @property
     def distance(self) -> int:
@@ -83,9 +86,10 @@ class Nearest:
 
 
 def nearest_foil(domain: Domain, system: Solution, questions: Sequence[Question],
-                 application: FoilApplication, planner: Planner, budget: int = BUDGET) -> Nearest:
+                 application: FoilApplication, planner: Planner, budget: int = BUDGET,
+                 deadline: Deadline | None = None) -> Nearest:
     """The nearest feasible foil to A' (see the module docstring)."""
-    return _Search(domain, system, questions, application, planner, budget).run()
+    return _Search(domain, system, questions, application, planner, budget, deadline).run()
 
 
 def keep_orders(domain: Domain, orders: Sequence[tuple[str, str]]) -> list[int]:
@@ -120,8 +124,10 @@ class _Restart(Exception):
 
 class _Search:
     def __init__(self, domain: Domain, system: Solution, questions: Sequence[Question],
-                 application: FoilApplication, planner: Planner, budget: int) -> None:
+                 application: FoilApplication, planner: Planner, budget: int,
+                 deadline: Deadline | None = None) -> None:
         self.d, self.system, self.planner, self.budget = domain, system, planner, budget
+        self.deadline = deadline
         self.questions = list(questions)
         self.a = system.alloc(domain).matrix(domain)
         self.target = application.allocation.matrix(domain)  # A', the distance is to it
@@ -143,6 +149,12 @@ class _Search:
                 return self._attempt(orders)
             except _Restart:
                 continue
+            except OutOfTime as exc:  # between candidates (_levels keeps what it found)
+                return self._none(f"the search {exc} before it found one", exact=False, stopped=str(exc))
+
+    def _tick(self) -> None:
+        if self.deadline is not None:
+            self.deadline.check()
 
     def _orders(self) -> list[tuple[str, str]]:
         kept = keep_orders(self.d, self.asked_orders)
@@ -189,6 +201,7 @@ class _Search:
                          if fixed.get((m, n)) == 0 and (m, n) not in self.banned})
         for size in range(1, len(owners) + 1):
             for subset in combinations(reversed(owners), size):  # the later questions go first
+                self._tick()
                 freed = [n for n in range(len(self.d.robots))
                          if (m, n) in self.fixed and self.fixed[(m, n)][1] in subset
                          and fixed.get((m, n)) == 0 and (m, n) not in self.banned]
@@ -224,7 +237,10 @@ class _Search:
                     matrix = base.copy()
                     for m, n in additions:
                         matrix[m, n] = 1
-                    solution = self._complete(matrix, orders)
+                    try:
+                        solution = self._complete(matrix, orders)
+                    except OutOfTime as exc:  # the best found so far; a late completion is not used
+                        return self._best(found, base, orders, exact=False, stopped=str(exc))
                     if solution.feasible and solution.makespan is not None:
                         found.append((round(solution.makespan / EPS) * EPS, additions, solution))
                     else:
@@ -236,6 +252,7 @@ class _Search:
     def _irredundant(self, m: int, base: np.ndarray, allowed: list[int], size: int) -> Iterator[tuple[int, ...]]:
         team = [int(n) for n in np.flatnonzero(base[m])]
         for extra in combinations(allowed, size):
+            self._tick()  # coverage alone can take long on a large domain
             if covers(self.q, self.y[m], team + list(extra)) and all(
                     not covers(self.q, self.y[m], team + [x for x in extra if x != drop]) for drop in extra):
                 yield extra
@@ -267,7 +284,9 @@ class _Search:
 
     # --- answers ------------------------------------------------------------------
     def _best(self, found: list[tuple[float, list[Pair], Solution]], base: np.ndarray,
-              orders: list[tuple[str, str]], exact: bool) -> Nearest:
+              orders: list[tuple[str, str]], exact: bool, stopped: str | None = None) -> Nearest:
+        if not found and stopped is not None:
+            return self._none(f"the search {stopped} before it found one", exact=False, stopped=stopped)
         if not found:
             return self._none("no feasible allocation was found within the search budget", exact=False)
         _, additions, solution = min(found, key=lambda f: (f[0], f[1]))
@@ -280,11 +299,13 @@ class _Search:
             solution=solution,
             added=[(d.tasks[m].name, d.robots[n].name) for m, n in changed if matrix[m, n]],
             removed=[(d.tasks[m].name, d.robots[n].name) for m, n in changed if not matrix[m, n]],
-            orders=orders, dropped=self._dropped(), completes=self.completes, exact=exact)
+            orders=orders, dropped=self._dropped(), completes=self.completes, exact=exact,
+            reason=None if stopped is None else f"the search {stopped} before it could prove this plan the nearest",
+            stopped=stopped)
 
-    def _none(self, reason: str, exact: bool = True) -> Nearest:
+    def _none(self, reason: str, exact: bool = True, stopped: str | None = None) -> Nearest:
         return Nearest(solution=None, dropped=self._dropped(), completes=self.completes, exact=exact,
-                       reason=reason)
+                       reason=reason, stopped=stopped)
 
     def _dropped(self) -> list[Dropped]:
         return [self.dropped[i] for i in sorted(self.dropped)]

@@ -31,6 +31,7 @@ def nearest_values(domain: Domain, system: Solution, nearest: Nearest, factors: 
         "found": sol is not None,
         "reason": nearest.reason,
         "exact": nearest.exact,
+        "stopped": nearest.stopped,  # "stopped at its time limit (N s)", or None
         "same_as_system": same,
         "solution": sol,
         "added": _by_task(nearest.added),  # [{task, robots}], the robots it adds to each task

@@ -1,0 +1,93 @@
+"""The explainer's time limit bounds the whole answer: out of time before S' is a refusal
+naming the limit; during the nearest plan's search, the best found so far, said so."""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Sequence
+
+import pytest
+from explain_support import PLANNER, context, plan, scenario
+
+from cemrs_core import pipeline
+from cemrs_core.deadline import check_deadline
+from cemrs_core.domain import Domain
+from cemrs_core.errors import CemrsError
+from cemrs_core.explanation import Explanation
+from cemrs_core.foil import parse_foil
+from cemrs_core.plugin.protocols import ExplainContext
+from cemrs_core.solution import Allocation, Solution
+from cemrs_explain.explainer import CemrsExplainer
+from cemrs_explain.timelimit import TIME_LIMIT
+
+LIMIT = 1.5  # s; a slow call sleeps longer than this, a quick one (sar-1) takes milliseconds
+
+
+class SlowPlanner:
+    """The real planner, whose completions after the first ``quick`` ones sleep past LIMIT
+    and then meet the deadline in their path search, as a huge map's would."""
+
+    def __init__(self, quick: int) -> None:
+        self.quick, self.calls = quick, 0
+
+    def plan(self, domain: Domain) -> Solution:
+        return PLANNER.plan(domain)
+
+    def complete(self, domain: Domain, allocation: Allocation,
+                 orders: Sequence[tuple[str, str]] | None = None) -> Solution:
+        self.calls += 1
+        if self.calls > self.quick:
+            time.sleep(LIMIT + 0.3)
+            check_deadline()  # PathsTimeout: the explainer's deadline reached into the planner
+        return PLANNER.complete(domain, allocation, orders)
+
+
+def slow_context(quick: int) -> ExplainContext:
+    real = context()
+    return ExplainContext(planner=SlowPlanner(quick), planner_name="slow", comparator=real.comparator,
+                          filter=real.filter, renderer=real.renderer, threshold=real.threshold)
+
+
+def answer(foil: str, quick: int, limit: float = LIMIT) -> Explanation:
+    domain = scenario("sar-1")
+    return pipeline.explain(domain, plan(domain), [parse_foil(foil, domain)], CemrsExplainer(time_limit=limit),
+                            "cemrs", slow_context(quick))
+
+
+def test_out_of_time_before_the_foil_is_completed_is_a_refusal_naming_the_limit() -> None:
+    start = time.perf_counter()
+    with pytest.raises(CemrsError, match=r"at its time limit \(time_limit=1.5 s\) before the planner completed"):
+        answer("D3: dumptruck1 => ambulance1", quick=0)
+    assert time.perf_counter() - start < LIMIT + 5
+
+
+def test_out_of_time_in_the_nearest_search_keeps_the_answer_and_says_why_it_has_no_nearest_plan() -> None:
+    e = answer("D3: dumptruck1 => ambulance1", quick=1)  # S' is infeasible; the nearest search is slow
+    assert not e.feasible and e.causes  # the answer to the question itself is whole
+    near = e.details["nearest"]
+    assert not near["found"] and not near["exact"]
+    assert near["reason"] == "the search stopped at its time limit (time_limit=1.5 s) before it found one"
+    assert ("The search for the nearest feasible plan that keeps your questions stopped at its time "
+            "limit (time_limit=1.5 s) before it found one.") in e.text
+
+
+def test_out_of_time_after_a_feasible_candidate_answers_with_the_closest_found() -> None:
+    e = answer("why is ambulance1 assigned to B1", quick=2)  # two candidates; the first is feasible
+    near = e.details["nearest"]
+    assert near["found"] and not near["exact"]
+    assert near["reason"] == ("the search stopped at its time limit (time_limit=1.5 s) before it could prove "
+                              "this plan the nearest")
+    assert "(the closest found before the search stopped at its time limit (time_limit=1.5 s))" in e.text
+
+
+def test_within_the_limit_the_answer_is_the_same_as_with_no_limit_to_speak_of() -> None:
+    domain = scenario("sar-1")
+    s = plan(domain)
+    for foil in ["D3: dumptruck1 => ambulance1", "firetruck1 -> H1", "C1 < H1"]:
+        q = [parse_foil(foil, domain)]
+        a, b = (pipeline.explain(domain, s, q, CemrsExplainer(time_limit=t), "cemrs", context())
+                for t in (TIME_LIMIT, 86_400))
+        a.stats.clear()
+        b.stats.clear()
+        assert json.dumps(a.model_dump(mode="json")) == json.dumps(b.model_dump(mode="json"))
