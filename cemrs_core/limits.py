@@ -26,6 +26,7 @@ MAX_OBSTACLES = 10_000
 MAX_CORNERS = 10_000  # of one polygon
 MAX_PRECEDENCE = MAX_TASKS * (MAX_TASKS - 1) // 2
 MAX_NAME = 64  # characters of a name
+MAX_QUESTIONS = 100  # of one foil, answered together (checking their orders grows with the square)
 
 MAX_FILE_BYTES = 16 * 2**20  # a scenario, problem, map file or map image
 MAX_IMAGE_PIXELS = 25_000_000  # 5000 x 5000 cells

@@ -15,8 +15,9 @@ from collections.abc import Sequence
 
 from cemrs_core.causes import describe_cause
 from cemrs_core.domain import Domain
-from cemrs_core.errors import CemrsError, PluginError
+from cemrs_core.errors import CemrsError, FoilError, PluginError
 from cemrs_core.explanation import Explanation
+from cemrs_core.limits import MAX_QUESTIONS
 from cemrs_core.plugin.boundary import CheckedPlanner, guard
 from cemrs_core.plugin.protocols import ExplainContext, Explainer, Planner, Question
 from cemrs_core.solution import Solution
@@ -38,6 +39,8 @@ def explain(
     context: ExplainContext,
 ) -> Explanation:
     """Answer the foil; ``stats.explain_seconds`` covers the foil alone, not S."""
+    if len(questions) > MAX_QUESTIONS:  # before any explainer's work, which grows with their square
+        raise FoilError(f"a foil of {len(questions)} questions; at most {MAX_QUESTIONS} are answered together")
     if not system.feasible:
         why = "; ".join(describe_cause(r) for r in system.causes) or "the planner named no cause"
         raise CemrsError(f"the system's solution is infeasible ({why}), so there is no plan to contrast a foil with")

@@ -77,3 +77,13 @@ def test_a_false_premise_is_a_one_line_error() -> None:
     result = run_cli("explain", "sar-1", "--foil", "D3: ambulance1 => firetruck1")
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert "ambulance1 is not assigned to D3" in result.stderr
+
+
+def test_a_foil_of_more_than_100_questions_is_refused_with_the_numbers() -> None:
+    # checking the asked orders grows with their square: 5000 took 42 s before any planner call
+    asks = [a for _ in range(101) for a in ("--foil", "dumptruck1 -> D1")]
+    for explainer in ("cemrs", "cmaoe"):
+        result = run_cli("--explainer", explainer, "explain", "sar-1", *asks)
+        assert result.returncode == 2 and result.stdout == ""
+        assert result.stderr.strip() == "cemrs: error: a foil of 101 questions; at most 100 are answered together"
+    assert run_cli("explain", "sar-1", *asks[:200]).returncode == 0  # 100 are answered
