@@ -215,6 +215,9 @@ CASES: list[Case] = [
                                           names=("nan",))),
     Case("accepted", "--template-dir ''", args_only("--template-dir", "", "plan", "sar-1", names=("template",))),
     Case("accepted", "ITAGS robot at x=1e308", _itags_far),
+    Case("accepted", "a foil of 101 questions", args_only(
+        "explain", "sar-1", *[a for _ in range(101) for a in ("--foil", "dumptruck1 -> D1")],
+        names=("101 questions", "at most 100"))),
     # Python's words instead of ours.
     Case("words", "speed 1e-308", edited(_set("robot_types.truck.speed", 1e-308), "speed")),
     Case("words", "duration 1e308", edited(_set("tasks.0.duration", 1e308), "duration")),
@@ -229,6 +232,8 @@ CASES: list[Case] = [
     Case("words", "over-long path", args_only("plan", "/tmp/" + "x" * 5000 + ".yaml", names=("long",))),
     Case("words", "-o into a missing folder", _import_to("missing/x.yaml")),
     Case("words", "-o onto a directory", _import_to("adir")),
+    Case("words", "exact resolution=1e-300", args_only("--planner", "exact", "--planner-opt", "resolution=1e-300",
+                                                       "plan", "sar-1", names=("resolution",))),
     # Hangs.
     Case("hangs", "FIFO scenario", _fifo("scenario")),
     Case("hangs", "FIFO grid map", _fifo("grid")),
