@@ -16,6 +16,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from typing import TYPE_CHECKING, Any
 
+from cemrs_core.budgets import CHECKS, DEFAULT_BUDGET
 from cemrs_core.causes import TraitDeficit
 from cemrs_core.diagnosis import Candidate, Change, Diagnosis, distinct
 from cemrs_core.domain import Domain
@@ -33,8 +34,6 @@ FACTORS = (0.25, 1 / 3, 0.5, 2.0, 3.0, 4.0)  # the inverses of the study's error
 BISECT_RATIO = 1.01  # a bisected speed is within 1 % of the smallest successful one
 TOL = 1e-6  # seconds: a foil this much longer than S still counts as no longer
 EPS = 1e-6  # seconds: one task before another in S, as the explainer reads S
-DEFAULT_BUDGET = 600  # planner calls; a 4x7 foil diagnosis needs about 200
-CHECKS = 3  # distinct successes whose plan(D') is asked for (a plan costs many completes)
 # At equal size a requirement (one task) goes before a type's trait or speed (every robot of the type).
 _SCOPE = {"requirement": 0, "trait": 1, "speed": 1}
 Effect = Callable[[tuple["Change", ...]], "Candidate | None"]

@@ -26,12 +26,9 @@ from cemrs_core.limits import (
     MAX_ROBOTS,
     MAX_TASKS,
     MAX_TRAITS,
-    Amount,
-    Coordinate,
-    Duration,
-    Speed,
 )
 from cemrs_core.maps import Map, Obstacle, PolygonObstacle, RectObstacle, _Model
+from cemrs_core.ranges import Amount, Coordinate, Duration, Speed
 
 __all__ = ["Domain", "Map", "Obstacle", "PolygonObstacle", "RectObstacle", "Robot", "RobotType", "Task"]
 

@@ -3,14 +3,11 @@
 The physical ranges keep every number a planner turns into an integer (time units,
 trait amounts scaled to 1e-6) inside 64 bits; the sizes keep a scenario plannable and
 a read bounded, so hostile input is refused early, with the numbers, instead of hanging.
+The model field types built from them are in ``cemrs_core.ranges`` (this module loads no
+pydantic: the CLI reads these numbers at start-up).
 """
 
 from __future__ import annotations
-
-from collections.abc import Callable
-from typing import Annotated, Any
-
-from pydantic import AfterValidator, Strict
 
 MIN_SPEED, MAX_SPEED = 1e-3, 1e4  # m/s
 MAX_COORD = 1e7  # m, |x| and |y| of every point, bound and corner
@@ -34,25 +31,3 @@ MAX_DEPTH = 32  # nesting of lists and mappings in a YAML or JSON file
 MAX_VALUES = 1_000_000  # values in one parsed file, YAML aliases counted each time used
 MAX_DIGITS = 30  # of an integer written in a file
 MAX_PATH = 4096  # characters of a path
-
-
-def _range(lo: float, hi: float, unit: str) -> Callable[[float], float]:
-    shown = f"{lo:g}..{hi:g}" + (f" {unit}" if unit else "")
-
-    def check(value: float) -> float:
-        if not lo <= value <= hi:  # NaN fails too
-            raise ValueError(f"must be a number in {shown}, got {value:g}")
-        return float(value)
-    return check
-
-
-def bounded(lo: float, hi: float, unit: str = "") -> Any:
-    """A float field: a real number (no boolean, no string), finite, within lo..hi."""
-    return Annotated[float, Strict(), AfterValidator(_range(lo, hi, unit))]
-
-
-Speed = bounded(MIN_SPEED, MAX_SPEED, "m/s")
-Coordinate = bounded(-MAX_COORD, MAX_COORD, "m")
-Length = bounded(0.0, 2 * MAX_COORD, "m")
-Duration = bounded(0.0, MAX_DURATION, "s")
-Amount = bounded(0.0, MAX_AMOUNT)

@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import json
 import logging
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import ValidationError
 
+from cemrs_core.catalog import builtin_names, builtin_path
 from cemrs_core.domain import Domain
 from cemrs_core.errors import ScenarioError
 from cemrs_core.safeio import check_path, load_json, load_yaml, read_text, shown, write_atomic
@@ -23,17 +23,6 @@ from cemrs_core.truth import Truth, parse_truth
 log = logging.getLogger("cemrs")
 
 SUFFIXES = (".yaml", ".yml", ".json")
-
-
-def builtin_names() -> list[str]:
-    """Names of the scenarios shipped with cemrs, in natural order (sar-1, sar-2, ...)."""
-    folder = resources.files("cemrs_core.scenarios")
-    names = [p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml")]
-    return sorted(names, key=lambda n: (n.rstrip("0123456789"), int("0" + n[len(n.rstrip("0123456789")):])))
-
-
-def builtin_path(name: str) -> Path:
-    return Path(str(resources.files("cemrs_core.scenarios").joinpath(f"{name}.yaml")))
 
 
 def _format_loc(loc: tuple[Any, ...], data: Any) -> str:

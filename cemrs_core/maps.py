@@ -29,7 +29,8 @@ from pydantic import (
 from cemrs_core.errors import ScenarioError
 from cemrs_core.geometry import Point, point_in_polygon, segment_hits_polygon
 from cemrs_core.gridmap import OccupancyGrid, grid_reference, load_grid_ref
-from cemrs_core.limits import MAX_CORNERS, MAX_OBSTACLES, Coordinate, Length
+from cemrs_core.limits import MAX_CORNERS, MAX_OBSTACLES
+from cemrs_core.ranges import Coordinate, Length
 
 XY = tuple[Coordinate, Coordinate]
 

@@ -4,22 +4,19 @@ from __future__ import annotations
 
 import textwrap
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
-from cemrs_core.cli.output import dumps, explain_json, plan_json, plan_text, question_lines
 from cemrs_core.cli.settings import Settings, absorb, global_options, parse_pairs
-from cemrs_core.domain import Domain
 from cemrs_core.errors import FoilError
-from cemrs_core.explanation import Explanation
-from cemrs_core.foil import parse_foil
-from cemrs_core.loader import builtin_names, load_scenario
 from cemrs_core.plugin.manager import KINDS, Plugins
-from cemrs_core.plugin.session import Session
-from cemrs_core.solution import Solution
-from cemrs_core.sources import open_scenario
-from cemrs_core.verify import verify
+
+if TYPE_CHECKING:  # a command imports the models, solvers and templates it runs, when it runs
+    from cemrs_core.domain import Domain
+    from cemrs_core.explanation import Explanation
+    from cemrs_core.plugin.session import Session
+    from cemrs_core.solution import Solution
 
 
 def _setup(ctx: click.Context, values: dict[str, Any]) -> tuple[Settings, Plugins]:
@@ -52,6 +49,9 @@ def session(s: Settings, plugins: Plugins, explainer: bool) -> Session:
 @click.pass_context
 def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
     """Plan SCENARIO (a file or a built-in name) and print the system solution S."""
+    from cemrs_core.cli.output import dumps, plan_json, plan_text
+    from cemrs_core.sources import open_scenario
+
     s, plugins = _setup(ctx, values)
     domain = open_scenario(scenario, plugins)
     work = session(s, plugins, explainer=False)
@@ -71,6 +71,10 @@ def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
 @click.pass_context
 def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **values: Any) -> None:
     """Explain the system solution of SCENARIO against a foil."""
+    from cemrs_core.cli.output import dumps, explain_json, question_lines
+    from cemrs_core.foil import parse_foil
+    from cemrs_core.sources import open_scenario
+
     s, plugins = _setup(ctx, values)
     domain = open_scenario(scenario, plugins)
     questions = [parse_foil(text, domain) for text in foils]  # before planning: fail fast
@@ -95,6 +99,8 @@ def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **val
 
 def verified(domain: Domain, system: Solution, result: Explanation, threshold: float) -> dict[str, Any]:
     """``--verify``: the keys it adds to the JSON; the time it took goes into the stats."""
+    from cemrs_core.verify import verify
+
     start = time.perf_counter()
     mismatches = verify(domain, system, result, threshold)
     result.stats["verify_seconds"] = time.perf_counter() - start
@@ -102,13 +108,17 @@ def verified(domain: Domain, system: Solution, result: Explanation, threshold: f
 
 
 @click.command("plugins")
+@click.option("--options", "show_options", is_flag=True,
+              help="Under each planner, explainer and operator, its options with their defaults.")
 @global_options
 @click.pass_context
-def plugins_cmd(ctx: click.Context, **values: Any) -> None:
+def plugins_cmd(ctx: click.Context, show_options: bool, **values: Any) -> None:
     """List installed plugins: what each provides, its distribution and version."""
+    from cemrs_core.cli.output import dumps
+
     s, plugins = _setup(ctx, values)
     infos = plugins.describe()
-    if s.format == "json":
+    if s.format == "json":  # the whole picture, options included
         click.echo(dumps({"plugins": [
             {"name": i.name, "distribution": i.distribution, "version": i.version,
              "hooks": list(i.hooks),
@@ -117,11 +127,12 @@ def plugins_cmd(ctx: click.Context, **values: Any) -> None:
             for i in infos
         ]}))
         return
+    # Without --options no options model is imported: the listing stays a fast look.
     click.echo(f"{'kind':<16} {'name':<12} {'plugin':<14} {'distribution'}")
     for i in infos:
         for kind, name in i.provides:
             click.echo(f"{kind:<16} {name:<12} {i.name:<14} {i.distribution} {i.version}")
-            opts = _options(plugins, kind, name)
+            opts = _options(plugins, kind, name) if show_options else {}
             if opts:
                 flag = f"--{kind}-opt"
                 shown = ", ".join(f"{k}={v['default']}" for k, v in opts.items())
@@ -132,13 +143,15 @@ def plugins_cmd(ctx: click.Context, **values: Any) -> None:
     missing = [k for k in KINDS if not plugins.names(k)]
     if missing:
         click.echo(f"(nothing installed for: {', '.join(missing)})")
+    if not show_options:
+        click.echo("(cemrs plugins --options: the options of each planner, explainer and operator)")
 
 
 def _options(plugins: Plugins, kind: str, name: str) -> dict[str, dict[str, Any]]:
     """A planner's, explainer's or operator's options with their defaults and descriptions."""
     if kind not in ("planner", "explainer", "operator"):
         return {}
-    model = plugins.spec(kind, name).options
+    model = plugins.spec(kind, name).options_model()
     return {
         key: {"default": field.default, "description": field.description or ""}
         for key, field in model.model_fields.items()
@@ -150,11 +163,14 @@ def _options(plugins: Plugins, kind: str, name: str) -> dict[str, dict[str, Any]
 @click.pass_context
 def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
     """List the built-in scenarios (usable by name as SCENARIO)."""
+    from cemrs_core.catalog import builtin_names, summary
+    from cemrs_core.cli.output import dumps
+
     s = absorb(ctx, values)
     rows = []
     for name in builtin_names():
-        d = load_scenario(name)
-        rows.append({"name": name, "title": d.name, "robots": len(d.robots), "tasks": len(d.tasks)})
+        d = summary(name)
+        rows.append({"name": name, "title": d.title, "robots": d.robots, "tasks": d.tasks})
     if s.format == "json":
         click.echo(dumps({"scenarios": rows}))
         return

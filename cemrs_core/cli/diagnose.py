@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
+from cemrs_core.budgets import CHECKS, DEFAULT_BUDGET
 from cemrs_core.cli.commands import loaded_plugins, session
-from cemrs_core.cli.output import dumps, question_lines
 from cemrs_core.cli.settings import absorb, global_options
-from cemrs_core.diagnose import CHECKS, DEFAULT_BUDGET, diagnose
-from cemrs_core.diagnosis import Diagnosis
-from cemrs_core.foil import parse_foil
-from cemrs_core.solution import Solution
-from cemrs_core.sources import open_scenario
+
+if TYPE_CHECKING:
+    from cemrs_core.diagnosis import Diagnosis
+    from cemrs_core.solution import Solution
 
 TIMING_SUFFIX = "_seconds"
 
@@ -34,6 +33,11 @@ def diagnose_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], budg
 
     With an infeasible S (no --foil needed): which single values would make D feasible.
     """
+    from cemrs_core.cli.output import dumps, question_lines
+    from cemrs_core.diagnose import diagnose
+    from cemrs_core.foil import parse_foil
+    from cemrs_core.sources import open_scenario
+
     s = absorb(ctx, values)
     plugins = loaded_plugins(ctx)
     domain = open_scenario(scenario, plugins)

@@ -19,15 +19,53 @@ from cemrs_core.cli.commands import explain_cmd, plan_cmd, plugins_cmd, scenario
 from cemrs_core.cli.diagnose import diagnose_cmd
 from cemrs_core.cli.settings import Settings, absorb, global_options
 from cemrs_core.errors import CemrsError, PluginError
+from cemrs_core.plugin.boundary import guard
+from cemrs_core.plugin.descriptors import SubcommandSpec
 from cemrs_core.plugin.manager import Plugins
 
 BUILTIN = (plan_cmd, explain_cmd, diagnose_cmd, plugins_cmd, scenarios_cmd)
 
 
+class CemrsGroup(click.Group):
+    """A group whose plugin commands given as references are imported only when used:
+    ``cemrs --help`` lists them by their descriptors' descriptions."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.lazy: dict[str, tuple[SubcommandSpec, str]] = {}  # name -> (spec, owning plugin)
+
+    def add_lazy(self, spec: SubcommandSpec, owner: str) -> None:
+        self.lazy[spec.name] = (spec, owner)
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(self.commands) | set(self.lazy))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in self.commands and cmd_name in self.lazy:
+            spec, owner = self.lazy[cmd_name]
+            with guard("plugin", owner):
+                self.commands[cmd_name] = spec.load_command()
+        return super().get_command(ctx, cmd_name)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        rows: list[tuple[str, str]] = []
+        limit = formatter.width - 6 - max((len(n) for n in self.list_commands(ctx)), default=0)
+        for name in self.list_commands(ctx):
+            command = self.commands.get(name)
+            if command is None:  # a descriptor's description, worded like a docstring's first line
+                text = self.lazy[name][0].description
+                rows.append((name, text[:1].upper() + text[1:]))
+            elif not command.hidden:
+                rows.append((name, command.get_short_help_str(limit)))
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
+
 def make_cli(plugins: Plugins) -> click.Group:
     """The ``cemrs`` group: the built-in commands and the installed plugins' commands."""
 
-    @click.group(context_settings={"help_option_names": ["-h", "--help"]})
+    @click.group(cls=CemrsGroup, context_settings={"help_option_names": ["-h", "--help"]})
     @global_options
     @click.version_option(__version__, prog_name="cemrs")
     @click.pass_context
@@ -52,10 +90,13 @@ def make_cli(plugins: Plugins) -> click.Group:
 def add_subcommands(group: click.Group, plugins: Plugins) -> None:
     """Every plugin command, named by its descriptor; a clash with another command is an error."""
     for spec in plugins.subcommands():
-        if spec.name in group.commands:
-            owner = plugins.owner("subcommand", spec.name)
+        owner = plugins.owner("subcommand", spec.name)
+        if spec.name in group.commands or (isinstance(group, CemrsGroup) and spec.name in group.lazy):
             raise PluginError(f"plugin '{owner}' adds command '{spec.name}', which cemrs already has")
-        group.add_command(spec.command, spec.name)
+        if isinstance(spec.command, str) and isinstance(group, CemrsGroup):
+            group.add_lazy(spec, owner)
+        else:
+            group.add_command(spec.load_command(), spec.name)
 
 
 def main(argv: list[str] | None = None) -> None:

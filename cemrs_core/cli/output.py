@@ -6,13 +6,12 @@ import json
 import math
 from typing import TYPE_CHECKING, Any
 
-from cemrs_core.domain import Domain
-from cemrs_core.explanation import Explanation, describe_cause_in, revealed_by_causes
-from cemrs_core.foil import FoilQuestion
-from cemrs_core.solution import Solution
-
-if TYPE_CHECKING:  # the front door imports this module: importing the plugin package here would be a cycle
+if TYPE_CHECKING:  # the models load with the command that prints them, not with the CLI
+    from cemrs_core.domain import Domain
+    from cemrs_core.explanation import Explanation
+    from cemrs_core.foil import FoilQuestion
     from cemrs_core.plugin.protocols import Renderer
+    from cemrs_core.solution import Solution
 
 TIMING_KEYS = ("plan_seconds", "explain_seconds")
 
@@ -29,6 +28,8 @@ def dumps(data: dict[str, Any]) -> str:
 
 def plan_json(scenario: str, planner: str, solution: Solution, no_timings: bool,
               domain: Domain | None = None) -> dict[str, Any]:
+    from cemrs_core.explanation import revealed_by_causes
+
     revealed = revealed_by_causes(domain, solution.causes) if domain is not None else []
     return {
         "scenario": scenario,
@@ -70,6 +71,8 @@ def _min(seconds: float) -> str:
 
 
 def plan_text(domain: Domain, solution: Solution) -> str:
+    from cemrs_core.explanation import describe_cause_in
+
     lines: list[str] = [f"Scenario: {domain.name}"]
     if not solution.feasible:
         lines.append("No feasible plan:")

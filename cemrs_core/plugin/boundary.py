@@ -13,12 +13,13 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from cemrs_core.contract import check_solution
-from cemrs_core.domain import Domain
 from cemrs_core.errors import CemrsError, PluginError
-from cemrs_core.solution import Allocation, Solution
+
+if TYPE_CHECKING:  # the manager imports guard at start-up; the models load when a planner runs
+    from cemrs_core.domain import Domain
+    from cemrs_core.solution import Allocation, Solution
 
 
 @contextmanager
@@ -60,6 +61,9 @@ class CheckedPlanner:
         return solution
 
     def _accept(self, solution: Any, call: str, domain: Domain, orders: tuple[tuple[str, str], ...]) -> Solution:
+        from cemrs_core.contract import check_solution
+        from cemrs_core.solution import Solution
+
         if not isinstance(solution, Solution):
             raise PluginError(f"planner '{self.name}' returned {type(solution).__name__} from {call}, not a Solution")
         if self.check:

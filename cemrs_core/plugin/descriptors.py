@@ -2,24 +2,22 @@
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import click
-from pydantic import BaseModel, ConfigDict
-
-from cemrs_core.domain import Domain
 from cemrs_core.errors import PluginError
-from cemrs_core.plugin.boundary import guard
-from cemrs_core.plugin.protocols import Comparator, Explainer, Filter, Operator, Planner
 
+if TYPE_CHECKING:  # this module is imported by every hook module: it loads nothing heavy
+    import click
+    from pydantic import BaseModel
 
-class NoOptions(BaseModel):
-    """For a plugin that takes no options."""
+    from cemrs_core.domain import Domain
+    from cemrs_core.plugin.protocols import Comparator, Explainer, Filter, Operator, Planner
 
-    model_config = ConfigDict(extra="forbid")
+NO_OPTIONS = "cemrs_core.plugin.nooptions:NoOptions"
 
 
 def _normalise(name: str) -> str:
@@ -38,16 +36,40 @@ class _Spec:
         object.__setattr__(self, "name", _normalise(self.name))
 
 
+def resolve(ref: str, what: str) -> Any:
+    """The object a ``"package.module:attribute"`` reference names, imported now."""
+    module, sep, attr = ref.partition(":")
+    if not sep or not module or not attr:
+        raise PluginError(f"{what}: {ref!r} is not a 'package.module:attribute' reference")
+    try:
+        return getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise PluginError(f"{what}: cannot import {ref!r}: {type(exc).__name__}: {exc}") from exc
+
+
 @dataclass(frozen=True)
-class PlannerSpec(_Spec):
+class _Optioned(_Spec):
+    """``options`` is the pydantic model of the options, or a ``"module:Model"`` reference
+    imported only when options are validated or listed (listing commands stay fast)."""
+
+    def options_model(self) -> type[BaseModel]:
+        options: Any = getattr(self, "options")  # noqa: B009 - a field of each subclass
+        if isinstance(options, str):
+            options = resolve(options, f"options of '{self.name}'")
+            object.__setattr__(self, "options", options)
+        return options
+
+
+@dataclass(frozen=True)
+class PlannerSpec(_Optioned):
     """``factory(options, seed)`` makes a Planner; ``options`` validates ``--planner-opt``."""
 
     factory: Callable[[Any, int], Planner] = field(repr=False)
-    options: type[BaseModel] = NoOptions
+    options: type[BaseModel] | str = NO_OPTIONS
 
 
 @dataclass(frozen=True)
-class ExplainerSpec(_Spec):
+class ExplainerSpec(_Optioned):
     """``factory(options)`` makes an Explainer; ``templates`` it renders from a pack.
 
     ``pack`` is the explainer's own wording: templates the chosen pack (``--templates``)
@@ -55,17 +77,17 @@ class ExplainerSpec(_Spec):
     """
 
     factory: Callable[[Any], Explainer] = field(repr=False)
-    options: type[BaseModel] = NoOptions
+    options: type[BaseModel] | str = NO_OPTIONS
     templates: tuple[str, ...] = ()
     pack: TemplatePackSpec | None = None
 
 
 @dataclass(frozen=True)
-class OperatorSpec(_Spec):
+class OperatorSpec(_Optioned):
     """``factory(options, seed)`` makes an Operator; ``options`` validates ``--operator-opt``."""
 
     factory: Callable[[Any, int], Operator] = field(repr=False)
-    options: type[BaseModel] = NoOptions
+    options: type[BaseModel] | str = NO_OPTIONS
 
 
 @dataclass(frozen=True)
@@ -116,6 +138,9 @@ class ScenarioReaderSpec(_Spec):
 
     def load(self, path: Path, options: dict[str, Any]) -> ReaderResult:
         """Call ``read`` inside the error boundary and always return a ReaderResult."""
+        from cemrs_core.domain import Domain
+        from cemrs_core.plugin.boundary import guard
+
         with guard("scenario reader", self.name):
             result = self.read(path, options)
         if isinstance(result, Domain):
@@ -128,11 +153,26 @@ class ScenarioReaderSpec(_Spec):
 
 @dataclass(frozen=True)
 class SubcommandSpec(_Spec):
-    """A command a plugin adds to ``cemrs``: ``command`` is a click command.
+    """A command a plugin adds to ``cemrs``: ``command`` is a click command, or a
+    ``"package.module:command"`` reference imported only when the command runs (``cemrs
+    --help`` then shows ``description``), so a plugin's command costs nothing to the others.
 
     Decorate its function with ``global_options`` (from ``cemrs_core.plugin``) to accept
     ``--format``, ``--debug`` and the rest; errors it raises as ``CemrsError`` become one
     line and exit status 2, like the built-in commands'.
     """
 
-    command: click.Command = field(repr=False)
+    command: click.Command | str = field(repr=False)
+
+    def load_command(self) -> click.Command:
+        """The click command, imported now when it was given as a reference."""
+        import click
+
+        command: Any = self.command
+        if isinstance(command, str):
+            command = resolve(command, f"command '{self.name}'")
+            if not isinstance(command, click.Command):
+                raise PluginError(f"command '{self.name}': {self.command!r} is a {type(command).__name__}, "
+                                  "not a click command")
+            object.__setattr__(self, "command", command)
+        return command

@@ -14,14 +14,13 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import pluggy
-from pydantic import BaseModel, ValidationError
 
 from cemrs_core.errors import OptionError, PluginError, UnknownPluginError
 from cemrs_core.plugin import hookspecs
-from cemrs_core.plugin.boundary import CheckedPlanner, guard
+from cemrs_core.plugin.boundary import guard
 from cemrs_core.plugin.descriptors import (
     ComparatorSpec,
     ExplainerSpec,
@@ -32,9 +31,13 @@ from cemrs_core.plugin.descriptors import (
     SubcommandSpec,
     TemplatePackSpec,
 )
-from cemrs_core.plugin.protocols import Comparator, ExplainContext, Explainer, Filter, Operator, Planner
-from cemrs_core.plugin.session import Session
-from cemrs_core.render import JinjaRenderer
+
+if TYPE_CHECKING:  # loading plugins to list them or their commands imports no model
+    from pydantic import BaseModel
+
+    from cemrs_core.plugin.protocols import Comparator, Explainer, Filter, Operator, Planner
+    from cemrs_core.plugin.session import Session
+    from cemrs_core.render import JinjaRenderer
 
 log = logging.getLogger("cemrs")
 
@@ -177,7 +180,7 @@ class Plugins:
 
     def planner(self, name: str, options: dict[str, str] | None = None, seed: int = 0) -> Planner:
         spec = self.planner_spec(name)
-        opts = build_options("planner", spec.name, spec.options, options or {})
+        opts = build_options("planner", spec.name, spec.options_model(), options or {})
         return self._make("planner", spec.name, lambda: spec.factory(opts, seed))
 
     def explainer_spec(self, name: str) -> ExplainerSpec:
@@ -185,7 +188,7 @@ class Plugins:
 
     def explainer(self, name: str, options: dict[str, str] | None = None) -> Explainer:
         spec = self.explainer_spec(name)
-        opts = build_options("explainer", spec.name, spec.options, options or {})
+        opts = build_options("explainer", spec.name, spec.options_model(), options or {})
         return self._make("explainer", spec.name, lambda: spec.factory(opts))
 
     def operator_spec(self, name: str) -> OperatorSpec:
@@ -193,7 +196,7 @@ class Plugins:
 
     def operator(self, name: str, options: dict[str, str] | None = None, seed: int = 0) -> Operator:
         spec = self.operator_spec(name)
-        opts = build_options("operator", spec.name, spec.options, options or {})
+        opts = build_options("operator", spec.name, spec.options_model(), options or {})
         return self._make("operator", spec.name, lambda: spec.factory(opts, seed))
 
     def comparator(self, name: str) -> Comparator:
@@ -209,6 +212,8 @@ class Plugins:
 
     def renderer(self, name: str, override_dir: Path | None = None,
                  fallback: TemplatePackSpec | None = None) -> JinjaRenderer:
+        from cemrs_core.render import JinjaRenderer
+
         return JinjaRenderer(self.template_pack(name), override_dir, fallback)
 
     def scenario_readers(self) -> list[ScenarioReaderSpec]:
@@ -237,6 +242,10 @@ class Plugins:
     ) -> Session:
         """The planner (guarded and checked) and, unless ``explainer`` is None, the
         explainer with its context: everything one command needs, looked up by name."""
+        from cemrs_core.plugin.boundary import CheckedPlanner
+        from cemrs_core.plugin.protocols import ExplainContext
+        from cemrs_core.plugin.session import Session
+
         spec = self.planner_spec(planner)
         checked = CheckedPlanner(self.planner(spec.name, planner_options, seed), spec.name, check)
         if explainer is None:
@@ -291,6 +300,8 @@ def _plain_number(value: object) -> bool:
 
 def build_options(kind: str, name: str, model: type[BaseModel], pairs: dict[str, str]) -> BaseModel:
     """Validate ``key=value`` options against a plugin's options model."""
+    from pydantic import ValidationError
+
     fields = sorted(model.model_fields)
     for key in pairs:
         if key not in model.model_fields:

@@ -4,15 +4,27 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
-from cemrs_core.domain import Domain
-from cemrs_core.explanation import Explanation, Factor
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.observe import Answer, Consult, Repair, Sight
-from cemrs_core.solution import Allocation, Solution
+if TYPE_CHECKING:  # annotations only: the protocols load no model
+    from cemrs_core.domain import Domain
+    from cemrs_core.explanation import Explanation, Factor
+    from cemrs_core.foil import Instead, Order, Why, WhyNot
+    from cemrs_core.observe import Answer, Consult, Repair, Sight
+    from cemrs_core.solution import Allocation, Solution
 
-Question = WhyNot | Why | Instead | Order
+    Question = WhyNot | Why | Instead | Order
+
+
+def __getattr__(name: str) -> Any:
+    # The union needs the foil models: built when first asked for, not at import.
+    if name != "Question":
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from cemrs_core.foil import Instead, Order, Why, WhyNot
+
+    union = WhyNot | Why | Instead | Order
+    globals()["Question"] = union
+    return union
 
 
 @runtime_checkable

@@ -1,7 +1,7 @@
-"""The light commands start without loading what only planning, plotting or serving needs.
+"""Listing commands load no model, solver or plot library (issue 13: they answer in about 0.3 s).
 
-Timing is the benchmark's business (benchmarks/bench_startup.py); what a test can check for
-good is which libraries a command imported.
+The speed itself is measured by ``benchmarks/bench_startup.py``; this checks the reason it
+holds, which a change of imports can break without any test of behaviour noticing.
 """
 
 from __future__ import annotations
@@ -12,22 +12,39 @@ import sys
 
 import pytest
 
-HEAVY = ("scipy", "matplotlib", "networkx", "ortools", "ompl", "fastapi", "uvicorn", "dask", "distributed",
-         "copier", "PIL", "shapely")
+HEAVY = ("pydantic", "numpy", "jinja2", "ortools", "scipy", "pandas", "ompl", "networkx", "matplotlib",
+         "fastapi", "uvicorn", "dask", "distributed", "copier", "PIL", "shapely")
 PROBE = """
-import json, sys
+import contextlib, io, json, sys
 from cemrs_core.cli.main import main
-try:
-    main(sys.argv[1:])
-except SystemExit:
-    pass
-print(json.dumps(sorted(m for m in {heavy} if m in sys.modules)), file=sys.stderr)
+with contextlib.redirect_stdout(io.StringIO()):
+    try:
+        main(sys.argv[1:])
+    except SystemExit:
+        pass
+print(json.dumps(sorted({m.split('.')[0] for m in sys.modules})))
 """
 
 
-@pytest.mark.parametrize("args", [["--help"], ["scenarios"], ["plugins"], ["plan", "--help"]])
-def test_a_light_command_imports_no_heavy_library(args: list[str]) -> None:
-    done = subprocess.run([sys.executable, "-c", PROBE.format(heavy=HEAVY), *args], capture_output=True,
-                          text=True, timeout=120)
-    loaded = json.loads(done.stderr.strip().splitlines()[-1])
-    assert loaded == [], f"cemrs {' '.join(args)} imported {loaded}"
+def loaded(*args: str) -> set[str]:
+    out = subprocess.run([sys.executable, "-c", PROBE, *args], capture_output=True, text=True, check=True)
+    return set(json.loads(out.stdout.splitlines()[-1]))
+
+
+@pytest.mark.parametrize("args", [("--help",), ("scenarios",), ("plugins",), ("plan", "--help")])
+def test_listing_commands_import_nothing_heavy(args: tuple[str, ...]) -> None:
+    assert loaded(*args) & set(HEAVY) == set()
+
+
+def test_options_and_planning_load_what_they_use() -> None:
+    assert "pydantic" in loaded("plugins", "--options")  # the options models
+    assert {"pydantic", "numpy"} <= loaded("plan", "sar-1")
+
+
+def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
+    from cemrs_core.catalog import builtin_names, summary
+    from cemrs_core.loader import load_scenario
+
+    for name in builtin_names():
+        domain, listed = load_scenario(name), summary(name)
+        assert (listed.title, listed.robots, listed.tasks) == (domain.name, len(domain.robots), len(domain.tasks))

@@ -50,3 +50,28 @@ def test_a_command_that_clashes_with_a_builtin_is_named(plugin_site):
     result = run_cli("scenarios", env=env)
     assert result.returncode == 2
     assert result.stderr.strip() == "cemrs: error: plugin 'clash' adds command 'plan', which cemrs already has"
+
+
+LAZY_HOOK = """
+    from cemrs_core.plugin import SubcommandSpec, hookimpl
+
+    @hookimpl
+    def cemrs_subcommands():
+        return [SubcommandSpec(name="hello", description="say hello", command="cemrs_hello_cmd:hello"),
+                SubcommandSpec(name="broken", description="a reference to nothing", command="cemrs_hello_cmd:nope")]
+"""
+LAZY_CMD = HELLO.split("@hookimpl")[0] + "    print('imported', file=__import__('sys').stderr)\n"
+
+
+def test_a_command_given_by_reference_is_imported_only_when_it_runs(plugin_site):
+    env = plugin_site("cemrs-hello", {"cemrs_hello.py": LAZY_HOOK, "cemrs_hello_cmd.py": LAZY_CMD},
+                      {"hello": "cemrs_hello"})
+    listing = run_cli("--help", env=env)
+    assert "Say hello" in listing.stdout and "imported" not in listing.stderr  # listed by its description
+    ok = run_cli("hello", "world", env=env)
+    assert ok.returncode == 0 and ok.stdout == "hello world\n" and "imported" in ok.stderr
+    assert run_cli("hello", "--help", env=env).stdout.count("Greet WHO.") == 1
+    broken = run_cli("broken", env=env)
+    assert broken.returncode == 2 and "Traceback" not in broken.stderr
+    assert broken.stderr.strip().splitlines()[-1].startswith(
+        "cemrs: error: command 'broken': cannot import 'cemrs_hello_cmd:nope'")

@@ -22,7 +22,7 @@ from cemrs_itags.scheduling.reference import optimum
 
 def test_the_plugin_registers_planner_itags_with_its_options() -> None:
     [spec] = plugin.cemrs_planners()
-    assert isinstance(spec, PlannerSpec) and spec.name == "itags" and spec.options is ItagsOptions
+    assert isinstance(spec, PlannerSpec) and spec.name == "itags" and spec.options_model() is ItagsOptions
     planner = spec.factory(ItagsOptions(), 7)
     assert isinstance(planner, ItagsPlanner) and planner.seed == 7
 

@@ -12,7 +12,7 @@ from cemrs_operators import Expectant, ExpectantOptions
 def test_both_operators_are_installed_with_their_options() -> None:
     found = plugins()
     assert {"expectant", "human"} <= set(found.names("operator"))
-    assert found.operator_spec("expectant").options is ExpectantOptions
+    assert found.operator_spec("expectant").options_model() is ExpectantOptions
     assert isinstance(found.operator("expectant"), Expectant)
 
 

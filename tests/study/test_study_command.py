@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import warnings
 
+import click
 from study_support import cemrs, error_line
 
 from cemrs_core.cli.main import make_cli
@@ -54,8 +55,10 @@ def test_study_takes_several_explainers_and_zs_and_every_other_command_keeps_the
         warnings.simplefilter("error")  # click warns about an option defined twice
         import click
 
-        ctx = click.Context(cli.commands["study"])
-        params = {p.name: p for p in cli.commands["study"].get_params(ctx)}
+        study = cli.get_command(click.Context(cli), "study")  # a reference, imported when asked for
+        assert study is not None
+        ctx = click.Context(study)
+        params = {p.name: p for p in study.get_params(ctx)}
     assert params["explainers"].multiple and params["thresholds"].multiple
     assert "explainer" not in params and "threshold" not in params
     shown = cli.commands["study"].get_help(ctx)
@@ -85,4 +88,5 @@ def test_the_study_plugin_adds_corrupt_study_and_ablate_z():
     plugins = Plugins.load()
     ours = {s.name for s in plugins.subcommands() if plugins.owner("subcommand", s.name) == "study"}
     assert ours == {"corrupt", "study", "ablate-z"}
-    assert {"corrupt", "study", "ablate-z"} <= set(make_cli(plugins).commands)
+    cli = make_cli(plugins)
+    assert {"corrupt", "study", "ablate-z"} <= set(cli.list_commands(click.Context(cli)))

@@ -5,8 +5,30 @@ be swapped: a comparator (``cemrs``, lists the factors F), a critical-factor fil
 (``threshold``, marks F_C with Z) and a renderer (a template pack, ``en`` by default).
 """
 
-from cemrs_explain.comparator import CemrsComparator
-from cemrs_explain.explainer import CemrsExplainer
-from cemrs_explain.threshold import ThresholdFilter
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from cemrs_explain.comparator import CemrsComparator
+    from cemrs_explain.explainer import CemrsExplainer
+    from cemrs_explain.threshold import ThresholdFilter
+
+# Resolved on first use: every cemrs command loads the hook module, and with it this package.
+_WHERE = {
+    "CemrsComparator": "cemrs_explain.comparator",
+    "CemrsExplainer": "cemrs_explain.explainer",
+    "ThresholdFilter": "cemrs_explain.threshold",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name]), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = ["CemrsComparator", "CemrsExplainer", "ThresholdFilter"]

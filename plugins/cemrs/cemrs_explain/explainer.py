@@ -32,6 +32,7 @@ from cemrs_explain.claims import claims_of
 from cemrs_explain.construct import FoilSolution, construct
 from cemrs_explain.nearest import Nearest, nearest_foil
 from cemrs_explain.nearest_view import compare, nearest_details, nearest_values
+from cemrs_explain.plugin import TEMPLATE
 from cemrs_explain.timelimit import TIME_LIMIT, Deadline, OutOfTime, TimedPlanner
 from cemrs_explain.views import (
     capability_view,
@@ -42,10 +43,6 @@ from cemrs_explain.views import (
     timed_view,
 )
 
-TEMPLATE = "cemrs_explanation"
-# The explainer renders only this entry template; how a pack splits it into parts (the
-# English pack includes cemrs_capabilities, cemrs_schedule, ...) is the pack's own affair.
-TEMPLATES = (TEMPLATE,)
 BETTER_EPS = 1e-6  # seconds: S' shorter than S by more than this is better than S
 
 

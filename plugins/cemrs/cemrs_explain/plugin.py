@@ -1,30 +1,44 @@
-"""Hooks of the CE-MRS plugin: explainer ``cemrs``, comparator ``cemrs``, filter ``threshold``."""
+"""Hooks of the CE-MRS plugin: explainer ``cemrs``, comparator ``cemrs``, filter ``threshold``.
+
+Nothing heavy is imported here (every ``cemrs`` command loads this module): the parts load
+when they are made, the options model when options are validated or listed.
+"""
 
 from __future__ import annotations
 
-from typing import Any, Literal
-
-from pydantic import BaseModel, ConfigDict, Field
+from typing import TYPE_CHECKING, Any
 
 from cemrs_core.plugin import ComparatorSpec, ExplainerSpec, FilterSpec, hookimpl
-from cemrs_explain.comparator import CemrsComparator
-from cemrs_explain.explainer import TEMPLATES, CemrsExplainer
-from cemrs_explain.threshold import ThresholdFilter
 
+if TYPE_CHECKING:
+    from cemrs_explain.comparator import CemrsComparator
+    from cemrs_explain.explainer import CemrsExplainer
+    from cemrs_explain.threshold import ThresholdFilter
 
-class CemrsOptions(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-    style: Literal["detailed", "paper"] = Field(
-        "detailed", description="detailed: travel, waiting and what held a task too; paper: Table III's wording only")
-    nearest: bool = Field(
-        True, description=("for an infeasible foil, also find the nearest feasible plan that keeps the "
-                           "questions and compare it with S (worded in the detailed style)"))
+# The explainer renders only this entry template; how a pack splits it into parts (the
+# English pack includes cemrs_capabilities, cemrs_schedule, ...) is the pack's own affair.
+TEMPLATE = "cemrs_explanation"
+TEMPLATES = (TEMPLATE,)
 
 
 def _explainer(options: Any) -> CemrsExplainer:
+    from cemrs_explain.explainer import CemrsExplainer
+    from cemrs_explain.options import CemrsOptions
+
     opts = options if isinstance(options, CemrsOptions) else CemrsOptions.model_validate(options or {})
     return CemrsExplainer(opts.style, opts.nearest)
+
+
+def _comparator() -> CemrsComparator:
+    from cemrs_explain.comparator import CemrsComparator
+
+    return CemrsComparator()
+
+
+def _filter() -> ThresholdFilter:
+    from cemrs_explain.threshold import ThresholdFilter
+
+    return ThresholdFilter()
 
 
 @hookimpl
@@ -33,7 +47,7 @@ def cemrs_explainers() -> list[ExplainerSpec]:
         name="cemrs",
         description="CE-MRS contrastive explanation (foil solution, feasibility, critical factors)",
         factory=_explainer,
-        options=CemrsOptions,
+        options="cemrs_explain.options:CemrsOptions",
         templates=TEMPLATES,
     )]
 
@@ -43,7 +57,7 @@ def cemrs_comparators() -> list[ComparatorSpec]:
     return [ComparatorSpec(
         name="cemrs",
         description="F_A (changed coalitions) and F_sigma (makespan, task times, robot makespans)",
-        factory=CemrsComparator,
+        factory=_comparator,
     )]
 
 
@@ -52,5 +66,5 @@ def cemrs_filters() -> list[FilterSpec]:
     return [FilterSpec(
         name="threshold",
         description="critical factors: every allocation change and every |change| > Z",
-        factory=ThresholdFilter,
+        factory=_filter,
     )]

@@ -5,11 +5,38 @@
 table of the objective. See ``docs/explainer-cmaoe.md``.
 """
 
-from cemrs_cmaoe.explainer import CmaoeExplainer
-from cemrs_cmaoe.options import CmaoeOptions
-from cemrs_cmaoe.property import Property, property_of
-from cemrs_cmaoe.search import SearchResult, closest_solution
-from cemrs_cmaoe.table import ObjectiveTable, objective_table
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from cemrs_cmaoe.explainer import CmaoeExplainer
+    from cemrs_cmaoe.options import CmaoeOptions
+    from cemrs_cmaoe.property import Property, property_of
+    from cemrs_cmaoe.search import SearchResult, closest_solution
+    from cemrs_cmaoe.table import ObjectiveTable, objective_table
+
+# Resolved on first use: every cemrs command loads the hook module, and with it this package.
+_WHERE = {
+    "CmaoeExplainer": "cemrs_cmaoe.explainer",
+    "CmaoeOptions": "cemrs_cmaoe.options",
+    "ObjectiveTable": "cemrs_cmaoe.table",
+    "Property": "cemrs_cmaoe.property",
+    "SearchResult": "cemrs_cmaoe.search",
+    "closest_solution": "cemrs_cmaoe.search",
+    "objective_table": "cemrs_cmaoe.table",
+    "property_of": "cemrs_cmaoe.property",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name]), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = [
     "CmaoeExplainer", "CmaoeOptions", "ObjectiveTable", "Property", "SearchResult",

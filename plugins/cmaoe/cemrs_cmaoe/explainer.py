@@ -11,13 +11,13 @@ from collections.abc import Sequence
 from typing import Any
 
 from cemrs_cmaoe.options import CmaoeOptions
+from cemrs_cmaoe.plugin import TEMPLATE, TEMPLATES
 from cemrs_cmaoe.property import property_of
 from cemrs_cmaoe.search import SearchResult, closest_solution
 from cemrs_cmaoe.table import ObjectiveTable, objective_factors, objective_table, table_claims
 from cemrs_core.plugin import CemrsError, Domain, ExplainContext, Explanation, Question, Solution
 
-TEMPLATE = "cmaoe_explanation"
-TEMPLATES = (TEMPLATE,)  # the entry template; how a pack splits it into parts is its own affair
+__all__ = ["TEMPLATE", "TEMPLATES", "CmaoeExplainer"]
 
 
 class CmaoeExplainer:

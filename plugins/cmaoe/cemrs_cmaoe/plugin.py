@@ -1,15 +1,22 @@
-"""Hooks of the CMAoE plugin: explainer ``cmaoe``."""
+"""Hooks of the CMAoE plugin: explainer ``cmaoe`` (light: the explainer loads when made)."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from cemrs_cmaoe.explainer import TEMPLATES, CmaoeExplainer
-from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_core.plugin import ExplainerSpec, hookimpl
+
+if TYPE_CHECKING:
+    from cemrs_cmaoe.explainer import CmaoeExplainer
+
+TEMPLATE = "cmaoe_explanation"  # the entry template; how a pack splits it into parts is its own affair
+TEMPLATES = (TEMPLATE,)
 
 
 def _explainer(options: Any) -> CmaoeExplainer:
+    from cemrs_cmaoe.explainer import CmaoeExplainer
+    from cemrs_cmaoe.options import CmaoeOptions
+
     return CmaoeExplainer(options if isinstance(options, CmaoeOptions) else CmaoeOptions())
 
 
@@ -20,6 +27,6 @@ def cemrs_explainers() -> list[ExplainerSpec]:
         description=("CMAoE baseline (Zehtabi et al., ICAPS 2024): the closest feasible solution "
                      "satisfying the foil, explained by an objective table"),
         factory=_explainer,
-        options=CmaoeOptions,
+        options="cemrs_cmaoe.options:CmaoeOptions",
         templates=TEMPLATES,
     )]

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from cemrs_console.command import serve_cmd
 from cemrs_core.plugin import SubcommandSpec, hookimpl
 
 __all__ = ["cemrs_subcommands"]
@@ -10,4 +9,5 @@ __all__ = ["cemrs_subcommands"]
 
 @hookimpl
 def cemrs_subcommands() -> list[SubcommandSpec]:
-    return [SubcommandSpec(name="serve", description="the operator console in a browser", command=serve_cmd)]
+    return [SubcommandSpec(name="serve", description="the operator console in a browser",
+                           command="cemrs_console.command:serve_cmd")]

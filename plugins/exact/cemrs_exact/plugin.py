@@ -5,12 +5,12 @@ from __future__ import annotations
 from typing import Any
 
 from cemrs_core.plugin import PlannerSpec, hookimpl
-from cemrs_exact.options import ExactOptions
 
 __all__ = ["cemrs_planners"]
 
 
 def _make(options: Any, seed: int) -> Any:
+    from cemrs_exact.options import ExactOptions
     from cemrs_exact.planner import ExactPlanner  # OR-tools loads only when planning
 
     if not isinstance(options, ExactOptions):
@@ -27,5 +27,5 @@ def cemrs_planners() -> list[PlannerSpec]:
             "anytime, with its proven gap"
         ),
         factory=_make,
-        options=ExactOptions,
+        options="cemrs_exact.options:ExactOptions",
     )]

@@ -10,14 +10,13 @@ from __future__ import annotations
 from typing import Any
 
 from cemrs_core.plugin import PlannerSpec, ScenarioReaderSpec, SubcommandSpec, hookimpl
-from cemrs_itags.fileimport.command import import_itags_cmd
 from cemrs_itags.fileimport.readers import SPEC as READER
-from cemrs_itags.options import ItagsOptions
 
 __all__ = ["cemrs_planners", "cemrs_scenario_readers", "cemrs_subcommands"]
 
 
 def _make(options: Any, seed: int) -> Any:
+    from cemrs_itags.options import ItagsOptions
     from cemrs_itags.planner import ItagsPlanner  # OMPL and OR-tools load only when planning
 
     if not isinstance(options, ItagsOptions):
@@ -34,7 +33,7 @@ def cemrs_planners() -> list[PlannerSpec]:
             "OMPL motion plans"
         ),
         factory=_make,
-        options=ItagsOptions,
+        options="cemrs_itags.options:ItagsOptions",
     )]
 
 
@@ -46,4 +45,4 @@ def cemrs_scenario_readers() -> list[ScenarioReaderSpec]:
 @hookimpl
 def cemrs_subcommands() -> list[SubcommandSpec]:
     return [SubcommandSpec(name="import-itags", description="convert an ITAGS (grstapse) problem file",
-                           command=import_itags_cmd)]
+                           command="cemrs_itags.fileimport.command:import_itags_cmd")]

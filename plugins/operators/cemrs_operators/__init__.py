@@ -7,8 +7,32 @@ value it is shown; ``human`` does the same with a person's misses and slips. See
 ``docs/operators.md``.
 """
 
-from cemrs_operators.expectant import Expectant, same_value
-from cemrs_operators.human import Human
-from cemrs_operators.options import ExpectantOptions, HumanOptions
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from cemrs_operators.expectant import Expectant, same_value
+    from cemrs_operators.human import Human
+    from cemrs_operators.options import ExpectantOptions, HumanOptions
+
+# Resolved on first use: every cemrs command loads the hook module, and with it this package.
+_WHERE = {
+    "Expectant": "cemrs_operators.expectant",
+    "ExpectantOptions": "cemrs_operators.options",
+    "Human": "cemrs_operators.human",
+    "HumanOptions": "cemrs_operators.options",
+    "same_value": "cemrs_operators.expectant",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_WHERE[name]), name)
+    globals()[name] = value
+    return value
+
 
 __all__ = ["Expectant", "ExpectantOptions", "Human", "HumanOptions", "same_value"]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from cemrs_core.plugin import SubcommandSpec, hookimpl
-from cemrs_scaffold.command import new_plugin_cmd
 
 __all__ = ["cemrs_subcommands"]
 
@@ -11,4 +10,4 @@ __all__ = ["cemrs_subcommands"]
 @hookimpl
 def cemrs_subcommands() -> list[SubcommandSpec]:
     return [SubcommandSpec(name="new-plugin", description="write a skeleton planner, explainer or template pack",
-                           command=new_plugin_cmd)]
+                           command="cemrs_scaffold.command:new_plugin_cmd")]

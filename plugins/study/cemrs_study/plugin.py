@@ -1,13 +1,10 @@
 """Registers the study's commands (entry point ``study = "cemrs_study.plugin"``):
 ``cemrs corrupt`` (error injection), ``cemrs study`` (simulated operators on many runs) and
-``cemrs ablate-z`` (the study at each threshold Z of a sweep)."""
+``cemrs ablate-z`` (the study at each threshold Z of a sweep), each imported when it runs."""
 
 from __future__ import annotations
 
 from cemrs_core.plugin import SubcommandSpec, hookimpl
-from cemrs_study.ablate import ablate_z_cmd
-from cemrs_study.commands import study_cmd
-from cemrs_study.corrupt import corrupt_cmd
 
 __all__ = ["cemrs_subcommands"]
 
@@ -16,9 +13,9 @@ __all__ = ["cemrs_subcommands"]
 def cemrs_subcommands() -> list[SubcommandSpec]:
     return [
         SubcommandSpec(name="corrupt", description="inject robot, task and speed errors into a scenario",
-                       command=corrupt_cmd),
+                       command="cemrs_study.corrupt:corrupt_cmd"),
         SubcommandSpec(name="study", description="simulated operators check scenarios with each explainer",
-                       command=study_cmd),
+                       command="cemrs_study.commands:study_cmd"),
         SubcommandSpec(name="ablate-z", description="the study at each threshold Z of a sweep, and its knee",
-                       command=ablate_z_cmd),
+                       command="cemrs_study.ablate:ablate_z_cmd"),
     ]

@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from cemrs_core.plugin import check_target, global_options, save_scenario, scenario_yaml
+from cemrs_core.plugin import global_options
 from cemrs_itags.fileimport.readers import SPEC
 
 
@@ -21,6 +21,8 @@ from cemrs_itags.fileimport.readers import SPEC
 def import_itags_cmd(problem: Path, output: Path | None, map_: Path | None, traits: str | None, force: bool,
                      **_: Any) -> None:
     """Convert an ITAGS (grstapse) problem file into a cemrs scenario."""
+    from cemrs_core.plugin import check_target, save_scenario, scenario_yaml
+
     if output is not None:
         check_target(output, force)  # a missing folder, a directory, a file kept: before any work
     options: dict[str, Any] = {"map": map_, "traits": traits.split(",") if traits else None}

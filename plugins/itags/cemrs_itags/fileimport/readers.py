@@ -13,7 +13,6 @@ from pathlib import Path
 from typing import Any
 
 from cemrs_core.plugin import ReaderResult, ScenarioError, ScenarioReaderSpec
-from cemrs_itags.fileimport.importer import accepts, import_itags
 
 log = logging.getLogger("cemrs")
 
@@ -30,7 +29,16 @@ def _traits(value: Any) -> list[str] | None:
     raise ScenarioError(f"itags reader: option traits: expected names a,b,c, got {value!r}")
 
 
+def accepts(path: Path, head: bytes) -> bool:
+    # the importer (and the models it builds) loads when a file is looked at, not with the plugin
+    from cemrs_itags.fileimport.importer import accepts as accepts_file
+
+    return accepts_file(path, head)
+
+
 def read(path: Path, options: dict[str, Any]) -> ReaderResult:
+    from cemrs_itags.fileimport.importer import import_itags
+
     unknown = sorted(set(options) - _KNOWN)
     if unknown:
         raise ScenarioError(f"itags reader: unknown option(s) {', '.join(unknown)}; known: {', '.join(sorted(_KNOWN))}")

@@ -1,0 +1,6 @@
+"""The diagnosis search's default work budgets, light to import: the CLI shows them in --help."""
+
+from __future__ import annotations
+
+DEFAULT_BUDGET = 600  # planner calls; a 4x7 foil diagnosis needs about 200
+CHECKS = 3  # distinct successes whose plan(D') is asked for (a plan costs many completes)
