@@ -1,4 +1,4 @@
-"""A caller's deadline for path searches (``paths_deadline``).
+"""A caller's deadline for path searches (``paths_deadline``), and the time it leaves.
 
 A planner with a time limit must not spend minutes on the visibility graph of a huge map:
 ``ShortestPaths`` calls ``check_deadline`` between blocks of its work, so the limit holds
@@ -41,3 +41,11 @@ def check_deadline() -> None:
     deadline = _DEADLINE.get()
     if deadline is not None and time.perf_counter() > deadline:
         raise PathsTimeout("the paths were not found within the time limit")
+
+
+def time_left() -> float | None:
+    """Seconds until the innermost ``paths_deadline`` (negative once past it; None: none
+    is set). A planner's own work (a search, a solver's wall-clock cap) asks it to stop in
+    time with the best it has, where ``check_deadline`` would throw the work away."""
+    deadline = _DEADLINE.get()
+    return None if deadline is None else deadline - time.perf_counter()

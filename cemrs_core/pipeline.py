@@ -30,6 +30,13 @@ def plan(domain: Domain, planner: Planner, planner_name: str, check: bool = True
     return checked.plan(domain)
 
 
+def check_size(questions: Sequence[object]) -> None:
+    """A foil of more than ``MAX_QUESTIONS`` questions is refused before any work (checking
+    their orders grows with their square); the CLI asks before it plans S."""
+    if len(questions) > MAX_QUESTIONS:
+        raise FoilError(f"a foil of {len(questions)} questions; at most {MAX_QUESTIONS} are answered together")
+
+
 def explain(
     domain: Domain,
     system: Solution,
@@ -39,8 +46,7 @@ def explain(
     context: ExplainContext,
 ) -> Explanation:
     """Answer the foil; ``stats.explain_seconds`` covers the foil alone, not S."""
-    if len(questions) > MAX_QUESTIONS:  # before any explainer's work, which grows with their square
-        raise FoilError(f"a foil of {len(questions)} questions; at most {MAX_QUESTIONS} are answered together")
+    check_size(questions)
     if not system.feasible:
         why = "; ".join(describe_cause(r) for r in system.causes) or "the planner named no cause"
         raise CemrsError(f"the system's solution is infeasible ({why}), so there is no plan to contrast a foil with")

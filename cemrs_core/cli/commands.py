@@ -73,6 +73,7 @@ def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **val
     """Explain the system solution of SCENARIO against a foil."""
     from cemrs_core.cli.output import dumps, explain_json, question_lines
     from cemrs_core.foil import parse_foil
+    from cemrs_core.pipeline import check_size
     from cemrs_core.sources import open_scenario
 
     s, plugins = _setup(ctx, values)
@@ -80,6 +81,7 @@ def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **val
     questions = [parse_foil(text, domain) for text in foils]  # before planning: fail fast
     if not questions:
         raise FoilError("give at least one --foil")
+    check_size(questions)
     work = session(s, plugins, explainer=True)
     system = work.plan(domain)
     result = work.explain(domain, system, questions)

@@ -116,6 +116,18 @@ def test_time_limit_bounds_the_paths_of_a_huge_map_too() -> None:
     assert again.causes == s.causes  # nothing half-built was kept: the next call stops the same way
 
 
+def test_time_limit_bounds_the_search_and_the_schedules_with_the_best_plan_so_far() -> None:
+    # 20 robots x 40 tasks: the default plan's local search alone took 5 s, and the greedy
+    # completion after the search stopped another 4 s (8.3 s for time_limit=3)
+    domain = sar_problem(20, 40, 0)
+    s = ItagsPlanner(ItagsOptions(time_limit=3.0), seed=0).plan(domain)
+    assert s.feasible and s.stats["search_limit"] == "time" and s.stats["time_limit_reached"]
+    assert check_solution(domain, s) == []
+    assert s.stats["plan_seconds"] < 3.0 + 2  # the last exact schedule is capped by the time left too
+    unhurried = ItagsPlanner(seed=0).plan(sar_problem(4, 7, 0))
+    assert "time_limit_reached" not in unhurried.stats  # within the limit the plan is the deterministic one
+
+
 def test_an_entry_that_touches_no_task_of_a_tie_does_not_swap_its_robots() -> None:
     # sar-2 with D3 needing 1050 instead of 4200 used to end with the two fire trucks traded
     # between two other tasks at the very same makespan; the canonical last step gives both

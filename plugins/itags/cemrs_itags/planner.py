@@ -25,6 +25,7 @@ from cemrs_itags.scheduling.scheduler import schedule
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.search.best_first import AllocationSearch
 from cemrs_itags.search.canonical import canonical
+from cemrs_itags.search.fill import out_of_time
 from cemrs_itags.search.improve import Improver
 from cemrs_itags.tables import Tables, build_tables
 
@@ -43,9 +44,13 @@ class ItagsPlanner:
     def plan(self, domain: Domain) -> Solution:
         """S for D: the allocation ITAGS finds, its exact schedule and its motion plans."""
         clock = time.perf_counter()
-        try:  # time_limit bounds the whole call: the paths of a huge map too
-            with paths_deadline(clock + self.options.time_limit):
-                tables, stats = self._tables(domain)
+        # time_limit bounds the whole call: the paths of a huge map, the search, the solver
+        with paths_deadline(clock + self.options.time_limit):
+            return self._plan(domain, clock)
+
+    def _plan(self, domain: Domain, clock: float) -> Solution:
+        try:
+            tables, stats = self._tables(domain)
         except PathsTimeout:
             return self._out_of_time(domain, clock)
         empty: list[tuple[int, ...]] = [() for _ in domain.tasks]
@@ -64,7 +69,7 @@ class ItagsPlanner:
             causes = transfer_causes(tables, [range(tables.n_robots)] * tables.n_tasks)
             return infeasible_solution(tables, empty, causes, self._done(stats, clock))
         coalitions, hint = result.coalitions, None
-        if self.options.improve_seconds > 0:
+        if self.options.improve_seconds > 0 and result.limit != "time":
             better = Improver(tables, search.filler, self.options, self.seed).run(
                 coalitions, self.options.improve_seconds)
             coalitions, hint = better.coalitions, better.schedule
@@ -97,9 +102,13 @@ class ItagsPlanner:
     ) -> Solution:
         """S' for A' exactly as given (plus ``orders``: (first, second) pairs), or why not."""
         clock = time.perf_counter()
+        with paths_deadline(clock + self.options.time_limit):
+            return self._complete(domain, allocation, orders, clock)
+
+    def _complete(self, domain: Domain, allocation: Allocation, orders: Sequence[tuple[str, str]] | None,
+                  clock: float) -> Solution:
         try:
-            with paths_deadline(clock + self.options.time_limit):
-                tables, stats = self._tables(domain)
+            tables, stats = self._tables(domain)
         except PathsTimeout:
             return self._out_of_time(domain, clock)
         coalitions = [tuple(domain.robot_index[r] for r in allocation.coalition(t.name))
@@ -149,4 +158,6 @@ class ItagsPlanner:
     @staticmethod
     def _done(stats: dict[str, Any], clock: float) -> dict[str, Any]:
         stats["plan_seconds"] = time.perf_counter() - clock
+        if out_of_time():  # time, not the input alone, decided this plan
+            stats["time_limit_reached"] = True
         return stats

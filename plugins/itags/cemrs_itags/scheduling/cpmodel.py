@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 from ortools.sat.python import cp_model
 
+from cemrs_core.plugin import time_left
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.tables import Tables
 
@@ -185,4 +186,7 @@ def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:
     # presolve probing costs wall time its deterministic clock barely counts (seconds at
     # 10x20); the models here are solved as well without it
     solver.parameters.cp_model_probing_level = 0
+    left = time_left()
+    if left is not None:  # the call's time limit is a wall-clock cap too (it binds only when reached)
+        solver.parameters.max_time_in_seconds = max(0.001, left)
     return solver

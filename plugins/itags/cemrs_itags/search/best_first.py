@@ -119,7 +119,12 @@ class AllocationSearch:
                 if self._is_goal(child) and (best_goal is None or child.key() < best_goal.key()):
                     best_goal = child
                 heapq.heappush(heap, (child.key(), self._tick(), child))
-        found = best_goal.coalitions if best_goal is not None else self._fill_greedily(best_popped)
+        if best_goal is not None:
+            found: Coalitions | None = best_goal.coalitions
+        elif limit == "time":  # no time for a greedy descent: the default plan completes it
+            found = self.filler.fill(best_popped.coalitions)
+        else:
+            found = self._fill_greedily(best_popped)
         return self._result(found, expanded, len(seen), limit or "exhausted")
 
     def _refine(self, goal: _Node, heap: list[tuple[tuple[float, float], int, _Node]],

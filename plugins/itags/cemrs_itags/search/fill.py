@@ -32,7 +32,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cemrs_core.plugin import EPS
+from cemrs_core.plugin import EPS, time_left
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.batch import BatchScheduler
 from cemrs_itags.scheduling.listsched import Coverage, FastSchedule, Precedence, fast_schedule
@@ -45,6 +45,12 @@ BATCH = 12  # fewer plans than this are scheduled one by one
 EFFORT_ROBOTS = 10  # robots the effort counts, at most: beyond, schedules grow costlier, not more useful
 Coalitions = tuple[tuple[int, ...], ...]
 Value = tuple[float, float]  # (makespan, sum of finishes) of a list schedule
+
+
+def out_of_time() -> bool:
+    """The call's time limit (``paths_deadline``) has passed: stop with what there is."""
+    left = time_left()
+    return left is not None and left <= 0
 
 
 class Filler:
@@ -176,6 +182,8 @@ class Filler:
         for _ in range(PASSES):
             changed = False
             for m in range(self.t.n_tasks):
+                if out_of_time():  # the call's time limit: the plan so far
+                    return plan
                 first = 0  # the alternatives of m from here on are still to try
                 while first < len(options[m]):
                     # every trial of the alternatives left, in order: moving m to the

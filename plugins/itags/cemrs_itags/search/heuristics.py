@@ -18,9 +18,9 @@
 
 from __future__ import annotations
 
+import heapq
 import math
 
-import networkx as nx
 import numpy as np
 
 from cemrs_itags.tables import Tables
@@ -34,14 +34,24 @@ def apr(required: np.ndarray, provided: np.ndarray) -> float:
 
 
 def lambda_best(tables: Tables) -> float:
-    g = nx.DiGraph()
-    g.add_nodes_from(range(tables.n_tasks))
-    g.add_edges_from(tables.precedence)
+    # Kahn's order, least index first (networkx's lexicographical order, without importing
+    # networkx on every plan: 0.35 s of a 4x7 plan's start-up)
+    successors: list[list[int]] = [[] for _ in range(tables.n_tasks)]
+    waiting = [0] * tables.n_tasks
+    for a, b in tables.precedence:
+        successors[a].append(b)
+        waiting[b] += 1
+    ready = [m for m in range(tables.n_tasks) if waiting[m] == 0]
+    heapq.heapify(ready)
     longest = [0.0] * tables.n_tasks
-    for m in nx.lexicographical_topological_sort(g):
+    while ready:
+        m = heapq.heappop(ready)
         longest[m] += tables.work[m]
-        for b in g.successors(m):
+        for b in successors[m]:
             longest[b] = max(longest[b], longest[m])
+            waiting[b] -= 1
+            if waiting[b] == 0:
+                heapq.heappush(ready, b)
     return max(longest, default=0.0)
 
 

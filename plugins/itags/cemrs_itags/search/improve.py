@@ -43,7 +43,7 @@ from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.listsched import FastSchedule, fast_schedule
 from cemrs_itags.scheduling.scheduler import schedule
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
-from cemrs_itags.search.fill import BATCH, Coalitions, Filler
+from cemrs_itags.search.fill import BATCH, Coalitions, Filler, out_of_time
 from cemrs_itags.search.repair import repair
 from cemrs_itags.tables import Tables
 
@@ -111,7 +111,7 @@ class Improver:
                 best_c, best_s, known = step[0], exact, exact
                 best_v = value = self._value(best_c) or step[1]
                 current = best_c
-        while self.spent < budget and not self.proven:
+        while self.spent < budget and not self.proven and not out_of_time():
             step = self._descend(current, value, budget)
             if step is None and self.spent < budget and value <= best_v and known is None:
                 # a local optimum as good as the best: do exact orders open moves?
