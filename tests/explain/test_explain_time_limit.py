@@ -91,3 +91,20 @@ def test_within_the_limit_the_answer_is_the_same_as_with_no_limit_to_speak_of() 
         a.stats.clear()
         b.stats.clear()
         assert json.dumps(a.model_dump(mode="json")) == json.dumps(b.model_dump(mode="json"))
+
+
+@pytest.mark.parametrize("value", ["0", "-1", "nan", "86401"])
+def test_the_command_line_option_is_range_checked(value: str) -> None:
+    from conftest import run_cli
+
+    bad = run_cli("--explainer-opt", f"time_limit={value}", "explain", "sar-1", "--foil", "firetruck1 -> D3")
+    assert bad.returncode == 2 and "time_limit" in bad.stderr and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_a_time_limit_too_short_for_s_prime_is_one_line_from_the_command_line() -> None:
+    from conftest import run_cli
+
+    out = run_cli("--explainer-opt", "time_limit=0.001", "explain", "sar-1", "--foil", "dumptruck1 -/-> D3")
+    assert out.returncode == 2 and out.stdout == ""
+    line = out.stderr.strip()
+    assert line.startswith("cemrs: error: cemrs stopped at its time limit (time_limit=0.001 s)") and "\n" not in line

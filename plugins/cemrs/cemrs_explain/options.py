@@ -15,3 +15,8 @@ class CemrsOptions(BaseModel):
     nearest: bool = Field(
         True, description=("for an infeasible foil, also find the nearest feasible plan that keeps the "
                            "questions and compare it with S (worded in the detailed style)"))
+    time_limit: float = Field(
+        60.0, gt=0, le=86_400,
+        description=("wall-clock seconds for the whole answer, the planner calls for the foil and the "
+                     "nearest plan included: out of time before S' the answer is refused; during the "
+                     "nearest plan's search, the nearest found so far"))

@@ -26,7 +26,7 @@ def _explainer(options: Any) -> CemrsExplainer:
     from cemrs_explain.options import CemrsOptions
 
     opts = options if isinstance(options, CemrsOptions) else CemrsOptions.model_validate(options or {})
-    return CemrsExplainer(opts.style, opts.nearest)
+    return CemrsExplainer(opts.style, opts.nearest, opts.time_limit)
 
 
 def _comparator() -> CemrsComparator:
