@@ -71,7 +71,7 @@ def cold() -> None:
 def options_for(plugins: Plugins, planner: str, options: dict[str, str]) -> dict[str, str] | None:
     """The options this installed planner knows (an unknown "0" option is the planner's
     default anyway); None when it lacks one that matters."""
-    known = plugins.planner_spec(planner).options.model_fields
+    known = plugins.planner_spec(planner).options_model().model_fields
     if any(k not in known and v != "0" for k, v in options.items()):
         return None
     return {k: v for k, v in options.items() if k in known}

@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from cemrs_core.deadline import check_deadline
+from cemrs_core.dijkstra import all_pairs
 from cemrs_core.geometry import point_in_polygon
 from cemrs_core.gridmap import OccupancyGrid
 from cemrs_core.maps import Map
@@ -44,6 +45,7 @@ __all__ = ["PathPlan", "ShortestPaths", "map_fingerprint"]
 
 _MAPS = 16  # maps kept in the process-wide cache (least recently used dropped first)
 _SOURCES = 64  # single-source grid searches kept per grid map
+SMALL_GRAPH = 100  # corners up to which the visibility graph is searched without scipy (~20 ms)
 
 
 @dataclass(frozen=True)
@@ -132,6 +134,9 @@ class _Polygons:
         ok = ~self._blocked(self.corners[i], self.corners[j])
         i, j = i[ok], j[ok]
         w = np.hypot(*(self.corners[i] - self.corners[j]).T)
+        if n <= SMALL_GRAPH:
+            self.dist, self.pred = all_pairs(n, i, j, w)
+            return
         from scipy.sparse import csr_matrix  # scipy on first use: the CLI starts without it
         from scipy.sparse.csgraph import shortest_path
 

@@ -112,3 +112,32 @@ def test_a_wall_across_the_grid_leaves_the_far_side_unreachable(tmp_path: Path) 
     paths = ShortestPaths(_grid_map(tmp_path, px))
     assert paths.between((1.5, 1.5), (8.5, 4.5)) is None
     assert paths.length((1.5, 1.5), (8.5, 4.5), aerial=True) == pytest.approx(math.hypot(7, 3))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_small_visibility_graphs_get_scipys_shortest_paths_without_scipy(seed: int) -> None:
+    # a town map (fewer than SMALL_GRAPH corners) is searched in plain Python: the lengths and
+    # the predecessors must be scipy's, so every plan stays the same to the last bit
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import shortest_path
+
+    from cemrs_core.dijkstra import all_pairs
+    from cemrs_core.generate import sar_problem
+    from cemrs_core.paths import SMALL_GRAPH, _Polygons
+
+    for world in (load_scenario(f"sar-{seed + 1}").map, load_scenario(f"sar-{seed + 4}").map,
+                  sar_problem(4, 7, seed).map):
+        g = _Polygons(world)
+        n = len(g.corners)
+        assert n <= SMALL_GRAPH
+        i, j = np.triu_indices(n, k=1)
+        keep = g._tangent(i, g.corners[j]) & g._tangent(j, g.corners[i])
+        i, j = i[keep], j[keep]
+        ok = ~g._blocked(g.corners[i], g.corners[j])
+        i, j = i[ok], j[ok]
+        w = np.hypot(*(g.corners[i] - g.corners[j]).T)
+        dist, pred = shortest_path(csr_matrix((w, (i, j)), shape=(n, n)), method="D", directed=False,
+                                   return_predecessors=True)
+        mine = all_pairs(n, i, j, w)
+        assert np.array_equal(mine[0], dist) and np.array_equal(mine[1], pred)
+        assert np.array_equal(g.dist, dist)
