@@ -92,6 +92,31 @@ class StrictLoader(yaml.SafeLoader):
     (``1_0``, ``0x1f``, ``1:30``), each with the line."""
 
     _depth = 0
+    _root: Any = None
+
+    def construct_document(self, node: Any) -> Any:
+        self._root = node  # to name the entry of a refused value
+        return super().construct_document(node)
+
+    def entry(self, target: Any) -> str:
+        """Where ``target`` sits in the document, ``robot_types.truck.speed`` or
+        ``robots[2].start[0]`` ('' at the top)."""
+        todo: list[tuple[Any, str]] = [(self._root, "")]
+        while todo:
+            node, path = todo.pop()
+            if node is target:
+                return path
+            if isinstance(node, yaml.MappingNode):
+                todo += [(v, f"{path}.{k.value}" if path else str(k.value)) for k, v in node.value
+                         if isinstance(k, yaml.ScalarNode)]
+            elif isinstance(node, yaml.SequenceNode):
+                todo += [(v, f"{path}[{i}]") for i, v in enumerate(node.value)]
+        return ""
+
+    def _refuse(self, node: Any, problem: str) -> yaml.constructor.ConstructorError:
+        where = self.entry(node)
+        return yaml.constructor.ConstructorError(None, None, f"{where}: {problem}" if where else problem,
+                                                 node.start_mark)
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         self._depth += 1
@@ -119,21 +144,18 @@ class StrictLoader(yaml.SafeLoader):
     def construct_yaml_int(self, node: Any) -> int:
         text = str(self.construct_scalar(node))
         if not _DECIMAL.match(text) or len(text.lstrip("+-")) > MAX_DIGITS:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"integer {text[:40]!r}: write integers in plain decimal, at most {MAX_DIGITS} digits",
-                node.start_mark)
+            raise self._refuse(node, f"integer {text[:40]!r}: write integers in plain decimal, "
+                                     f"at most {MAX_DIGITS} digits")
         return int(text)
 
     def construct_yaml_float(self, node: Any) -> float:
         text = str(self.construct_scalar(node))
         if "_" in text or ":" in text:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"number {text[:40]!r}: write numbers without '_' or ':'", node.start_mark)
+            raise self._refuse(node, f"number {text[:40]!r}: write numbers without '_' or ':'")
         try:
             return float(super().construct_yaml_float(node))
         except ValueError:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"{text[:40]!r} is not a number", node.start_mark) from None
+            raise self._refuse(node, f"{text[:40]!r} is not a number") from None
 
 
 StrictLoader.add_constructor("tag:yaml.org,2002:int", StrictLoader.construct_yaml_int)

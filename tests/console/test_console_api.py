@@ -144,6 +144,8 @@ BAD = [
     ("put", "choices", {"planner": "astar"}, 400, "unknown planner 'astar'"),
     ("put", "choices", {"threshold": -1}, 422, "threshold: Input should be greater than or equal to 0"),
     ("get", "history/999", None, 404, "no answer 999"),
+    # make fuzz found it: SQLite takes no integer past 64 bits (a 500 before)
+    ("get", "history/54514579950373421056", None, 422, "n: Input should be less than or equal to"),
 ]
 
 

@@ -227,6 +227,9 @@ CASES: list[Case] = [
     Case("words", "deep JSON", _deep("[", "]", ".json")),
     Case("words", "5001-digit integer", text_file(yaml.safe_dump(TINY, sort_keys=False).replace(
         "speed: 2", "speed: " + "9" * 5001), "line 20", "at most 30 digits")),
+    # make fuzz found it: a 40-digit integer named its line but not its entry
+    Case("words", "40-digit integer", edited(_set("robot_types.truck.speed", 10**40), "robot_types.truck.speed",
+                                             "at most 30 digits")),
     Case("words", "image bomb", _bomb),
     Case("words", "5000-character name", edited(_set("robots.0.name", "r" * 5000), "name")),
     Case("words", "over-long path", args_only("plan", "/tmp/" + "x" * 5000 + ".yaml", names=("long",))),

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, Path, Request, Response
 
 from cemrs_console.api.common import console, json_of, json_text
 from cemrs_console.api.models import ERRORS, DiagnoseIn, FoilIn, ParsedOut, ParseIn, json_doc
@@ -40,7 +40,8 @@ def history(sid: str, request: Request) -> dict[str, Any]:
 
 @router.get("/history/{n}", summary="One answer again", response_model=None,
             responses=json_doc("The answer as `POST /foils` gave it"))
-def answer(sid: str, n: int, request: Request) -> Response:
+def answer(sid: str, n: Annotated[int, Path(ge=0, le=2**63 - 1, description="The answer's event number")],
+           request: Request) -> Response:
     found = console(request).workspace(sid).answer(n)
     if found is None:
         raise NotFound(f"session '{sid}' has no answer {n}")
