@@ -13,7 +13,12 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from typing import TypeVar
+
+from cemrs_core.errors import CemrsError
+
+T = TypeVar("T")
 
 _DEADLINE: contextvars.ContextVar[float | None] = contextvars.ContextVar("cemrs_paths_deadline", default=None)
 
@@ -49,3 +54,46 @@ def time_left() -> float | None:
     time with the best it has, where ``check_deadline`` would throw the work away."""
     deadline = _DEADLINE.get()
     return None if deadline is None else deadline - time.perf_counter()
+
+
+class OutOfTime(Exception):
+    """A caller's own time limit (``Deadline``) passed; ``str()`` says so with the limit,
+    written ``key=value`` as a setting, so that ``--verify`` reads no number in it."""
+
+    def __init__(self, limit: float) -> None:
+        self.limit = limit
+        super().__init__(f"stopped at its time limit (time_limit={limit:g} s)")
+
+
+class Deadline:
+    """``limit`` seconds from now: an explainer's bound on one answer.
+
+    ``run`` makes one planner call under it: inside ``paths_deadline`` (so a huge map's
+    paths and ITAGS's search stop there, even in a planner that sets its own limit), and
+    ``OutOfTime`` when the deadline passed before or during the call, since a result that
+    arrives late may have been cut short by it and is not used.
+    """
+
+    def __init__(self, limit: float) -> None:
+        self.limit = limit
+        self.at = time.perf_counter() + limit
+
+    def passed(self) -> bool:
+        return time.perf_counter() > self.at
+
+    def check(self) -> None:
+        """Raise ``OutOfTime`` once the deadline has passed (a loop's cheap test)."""
+        if self.passed():
+            raise OutOfTime(self.limit)
+
+    def run(self, call: Callable[[], T]) -> T:
+        self.check()
+        try:
+            with paths_deadline(self.at):
+                out = call()
+        except (CemrsError, PathsTimeout):  # a planner that lets PathsTimeout out: its guard names it
+            if self.passed():
+                raise OutOfTime(self.limit) from None
+            raise
+        self.check()
+        return out

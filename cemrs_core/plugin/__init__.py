@@ -49,7 +49,7 @@ if TYPE_CHECKING:
     from cemrs_core.cli.output import explain_json, plan_json
     from cemrs_core.cli.settings import global_options
     from cemrs_core.contract import check_solution
-    from cemrs_core.deadline import PathsTimeout, paths_deadline, time_left
+    from cemrs_core.deadline import Deadline, OutOfTime, PathsTimeout, paths_deadline, time_left
     from cemrs_core.diagnose import diagnose
     from cemrs_core.diagnosis import Candidate, Diagnosis
     from cemrs_core.domain import NAME_RE, Domain, Map, Robot, RobotType, Task
@@ -157,6 +157,8 @@ _WHERE: dict[str, str] = {
     "check_solution": "cemrs_core.contract",
     "PathsTimeout": "cemrs_core.deadline",
     "paths_deadline": "cemrs_core.deadline",
+    "Deadline": "cemrs_core.deadline",
+    "OutOfTime": "cemrs_core.deadline",
     "time_left": "cemrs_core.deadline",
     "diagnose": "cemrs_core.diagnose",
     "Candidate": "cemrs_core.diagnosis",
@@ -307,6 +309,6 @@ __all__ = [
     "type_entries", "value_of", "with_value",
     "Candidate", "Diagnosis", "diagnose",
     "Consult", "PlanShape", "changes_plan", "is_format_1", "open_scenario", "parse_ref", "plan_shape",
-    "PathsTimeout", "paths_deadline", "time_left",
+    "PathsTimeout", "paths_deadline", "time_left", "Deadline", "OutOfTime",
     "MAX_COORD", "OutputError", "SearchLimit", "check_target", "load_json", "read_text", "write_atomic",
 ]

@@ -41,7 +41,7 @@ import numpy as np
 from cemrs_cmaoe.coverage import Coverage
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import Property
-from cemrs_cmaoe.timelimit import Deadline, OutOfTime
+from cemrs_cmaoe.timelimit import Deadline, OutOfTime, bound
 from cemrs_core.plugin import Allocation, CemrsError, Domain, NoMotionPlan, Planner, Solution
 
 Pair = tuple[int, int]  # (task index, robot index)
@@ -216,7 +216,7 @@ class _Search:
         try:
             return self._search()
         except OutOfTime:  # as at max_schedules: the best of the level being searched, if any
-            return self._bounded(self.deadline.bound, min(self.found, default=None, key=_key), True)
+            return self._bounded(bound(self.deadline), min(self.found, default=None, key=_key), True)
 
     def _search(self) -> SearchResult:
         d = self.domain
