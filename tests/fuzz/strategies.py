@@ -139,10 +139,26 @@ def check_doc(doc: dict[str, Any], path: str | None) -> str:
     target = write(_folder(), doc)
     o = run(["--format", "json", "plan", str(target)])
     if o.code == 2 and path is not None:
-        # The line names the entry: the last word of the path that was changed.
+        # The line names the entry: the last word of the path that was changed, or, for a
+        # changed name, the entry that still refers to the old one ("precedence[0] [A, B]:
+        # unknown task 'A'" after tasks.0.name changed).
         last = next((k for k in reversed(path.split(".")) if not k.isdigit()), path)
-        return verdict(o, names=(last,) if last not in ("robots", "tasks", "traits", "map") else ())
+        found = verdict(o, names=(last,) if last not in ("robots", "tasks", "traits", "map") else ())
+        value = _value_at(tiny(), path)  # the name the documents start from
+        if found == "words" and last == "name" and isinstance(value, str) and value.strip():
+            return verdict(o, names=(f"'{value.strip()}'",))
+        return found
     return verdict(o)
+
+
+def _value_at(doc: Any, path: str) -> Any:
+    node = doc
+    for key in path.split("."):
+        try:
+            node = node[int(key)] if key.isdigit() and isinstance(node, list) else node[key]
+        except (KeyError, IndexError, TypeError):
+            return None
+    return node
 
 
 def check_text(text: str) -> str:
