@@ -196,6 +196,18 @@ def _int(text: str) -> int:
     return int(text)
 
 
+_LONG_INT = re.compile(r'(?:"((?:[^"\\]|\\.)*)"\s*:\s*)?-?\d{' + str(MAX_DIGITS + 1) + ",}")
+
+
+def _long_int_at(text: str) -> str:
+    """`` at line N, key 'K'``: where the first over-long integer is (json gives no place)."""
+    found = _LONG_INT.search(text)
+    if found is None:
+        return ""
+    line = text.count("\n", 0, found.start()) + 1
+    return f" at line {line}" + (f", key '{found.group(1)}'" if found.group(1) is not None else "")
+
+
 def _constant(text: str) -> float:
     raise ValueError(f"{text} is not a number JSON allows")
 
@@ -211,7 +223,7 @@ def load_json(text: str, source: str) -> Any:
     except json.JSONDecodeError as exc:
         raise ScenarioError(f"{source}: not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}") from None
     except ValueError as exc:
-        raise ScenarioError(f"{source}: not valid JSON: {exc}") from None
+        raise ScenarioError(f"{source}: not valid JSON{_long_int_at(text)}: {exc}") from None
     check_size(data, source)
     return data
 

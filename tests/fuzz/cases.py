@@ -230,6 +230,8 @@ CASES: list[Case] = [
     # make fuzz found it: a 40-digit integer named its line but not its entry
     Case("words", "40-digit integer", edited(_set("robot_types.truck.speed", 10**40), "robot_types.truck.speed",
                                              "at most 30 digits")),
+    Case("words", "40-digit integer in JSON", text_file(json.dumps(TINY, indent=1).replace(
+        '"speed": 2', '"speed": ' + "9" * 40), "line", "key 'speed'", "at most 30", suffix=".json")),
     Case("words", "image bomb", _bomb),
     Case("words", "5000-character name", edited(_set("robots.0.name", "r" * 5000), "name")),
     Case("words", "over-long path", args_only("plan", "/tmp/" + "x" * 5000 + ".yaml", names=("long",))),
