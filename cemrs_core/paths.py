@@ -128,12 +128,7 @@ class _Polygons:
         self.corners = np.array(nodes, dtype=float).reshape(-1, 2)
         self._sides = np.array([found[v] for v in nodes], dtype=float).reshape(-1, 4)
         n = len(nodes)
-        i, j = np.triu_indices(n, k=1)
-        keep = self._tangent(i, self.corners[j]) & self._tangent(j, self.corners[i])
-        i, j = i[keep], j[keep]
-        ok = ~self._blocked(self.corners[i], self.corners[j])
-        i, j = i[ok], j[ok]
-        w = np.hypot(*(self.corners[i] - self.corners[j]).T)
+        i, j, w = self.visible_edges()
         if n <= SMALL_GRAPH:
             self.dist, self.pred = all_pairs(n, i, j, w)
             return
@@ -142,6 +137,15 @@ class _Polygons:
 
         graph = csr_matrix((w, (i, j)), shape=(n, n))
         self.dist, self.pred = shortest_path(graph, method="D", directed=False, return_predecessors=True)
+
+    def visible_edges(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The visibility graph's edges between corners (i < j) and their lengths."""
+        i, j = np.triu_indices(len(self.corners), k=1)
+        keep = self._tangent(i, self.corners[j]) & self._tangent(j, self.corners[i])
+        i, j = i[keep], j[keep]
+        ok = ~self._blocked(self.corners[i], self.corners[j])
+        i, j = i[ok], j[ok]
+        return i, j, np.hypot(*(self.corners[i] - self.corners[j]).T)
 
     def _tangent(self, k: np.ndarray, p: np.ndarray) -> np.ndarray:
         """Whether the line from corner k[r] to p[r] leaves both obstacle edges at that corner

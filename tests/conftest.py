@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import time
 from pathlib import Path
 from typing import Any
 
@@ -98,3 +99,24 @@ def plugin_site(tmp_path: Path):
         return {"PYTHONPATH": os.pathsep.join([str(site), os.environ.get("PYTHONPATH", "")])}
 
     return install
+
+
+class SlowPlanner:
+    """``inner``, whose completions after the first ``quick`` ones sleep ``delay`` seconds
+    and then meet the caller's deadline in their path search, as a huge map's would (for
+    the explainers' time-limit tests)."""
+
+    def __init__(self, inner: Any, quick: int, delay: float) -> None:
+        self.inner, self.quick, self.delay, self.calls = inner, quick, delay, 0
+
+    def plan(self, domain: Any) -> Any:
+        return self.inner.plan(domain)
+
+    def complete(self, domain: Any, allocation: Any, orders: Any = None) -> Any:
+        from cemrs_core.deadline import check_deadline
+
+        self.calls += 1
+        if self.calls > self.quick:
+            time.sleep(self.delay)
+            check_deadline()  # PathsTimeout: the explainer's deadline reached into the planner
+        return self.inner.complete(domain, allocation, orders)

@@ -62,7 +62,7 @@ class CemrsGroup(click.Group):
                 formatter.write_dl(rows)
 
 
-def make_cli(plugins: Plugins) -> click.Group:
+def make_cli(plugins: Plugins) -> CemrsGroup:
     """The ``cemrs`` group: the built-in commands and the installed plugins' commands."""
 
     @click.group(cls=CemrsGroup, context_settings={"help_option_names": ["-h", "--help"]})
@@ -87,16 +87,16 @@ def make_cli(plugins: Plugins) -> click.Group:
     return cli
 
 
-def add_subcommands(group: click.Group, plugins: Plugins) -> None:
+def add_subcommands(group: CemrsGroup, plugins: Plugins) -> None:
     """Every plugin command, named by its descriptor; a clash with another command is an error."""
     for spec in plugins.subcommands():
         owner = plugins.owner("subcommand", spec.name)
-        if spec.name in group.commands or (isinstance(group, CemrsGroup) and spec.name in group.lazy):
+        if spec.name in group.commands or spec.name in group.lazy:
             raise PluginError(f"plugin '{owner}' adds command '{spec.name}', which cemrs already has")
-        if isinstance(spec.command, str) and isinstance(group, CemrsGroup):
+        if isinstance(spec.command, str):
             group.add_lazy(spec, owner)
         else:
-            group.add_command(spec.load_command(), spec.name)
+            group.add_command(spec.command, spec.name)
 
 
 def main(argv: list[str] | None = None) -> None:

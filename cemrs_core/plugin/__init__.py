@@ -30,9 +30,9 @@ commands stays fast however many plugins are installed.
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
+from cemrs_core.lazy import lazy_getattr
 from cemrs_core.plugin.hookspecs import hookimpl
 
 if TYPE_CHECKING:
@@ -275,13 +275,7 @@ _WHERE: dict[str, str] = {
 }
 
 
-def __getattr__(name: str) -> Any:
-    module = _WHERE.get(name)
-    if module is None:
-        raise AttributeError(f"module 'cemrs_core.plugin' has no attribute '{name}'")
-    value = getattr(importlib.import_module(module), name)
-    globals()[name] = value  # the next lookup is a plain attribute
-    return value
+__getattr__ = lazy_getattr(globals(), _WHERE)
 
 
 def __dir__() -> list[str]:
@@ -302,7 +296,7 @@ __all__ = [
     "apply_foils", "binary_traits", "builtin_names", "check_solution", "coverage_causes", "covers",
     "deficits", "describe_cause", "describe_cause_in", "differences", "explain_json", "find_cycle",
     "global_options", "guard",
-    "hookimpl", "load_grid", "load_scenario", "load_with_truth", "merge_causes", "parse_entry",
+    "hookimpl", "lazy_getattr", "load_grid", "load_scenario", "load_with_truth", "merge_causes", "parse_entry",
     "parse_foil", "parse_scenario", "parse_truth", "plan_json", "precedence_causes", "provided",
     "relative_change", "reveal", "revealed_by_causes", "run_operator", "save_scenario",
     "scenario_yaml", "schedule_allocation", "score", "shortfall", "task_entries", "task_order",

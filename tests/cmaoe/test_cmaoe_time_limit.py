@@ -5,50 +5,30 @@ max_schedules; the option is range-checked like the others."""
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
 
 import pytest
 from cmaoe_support import explain_context, real_planner
+from conftest import SlowPlanner
 
 from cemrs_cmaoe.explainer import CmaoeExplainer
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_core import pipeline
-from cemrs_core.deadline import check_deadline
-from cemrs_core.domain import Domain
 from cemrs_core.errors import CemrsError
 from cemrs_core.explanation import Explanation
 from cemrs_core.foil import Why
 from cemrs_core.loader import load_scenario
-from cemrs_core.solution import Allocation, Solution
 
 LIMIT = 1.5  # s; a slow call sleeps longer than this, a quick one (sar-1) takes milliseconds
 PLANNER = real_planner()
 
 
-class SlowPlanner:
-    """The real planner, whose completions after the first ``quick`` ones sleep past LIMIT
-    and then meet the deadline in their path search, as a huge map's would."""
-
-    def __init__(self, quick: int) -> None:
-        self.quick, self.calls = quick, 0
-
-    def plan(self, domain: Domain) -> Solution:
-        return PLANNER.plan(domain)
-
-    def complete(self, domain: Domain, allocation: Allocation,
-                 orders: Sequence[tuple[str, str]] | None = None) -> Solution:
-        self.calls += 1
-        if self.calls > self.quick:
-            time.sleep(LIMIT + 0.3)
-            check_deadline()  # PathsTimeout: the explainer's deadline reached into the planner
-        return PLANNER.complete(domain, allocation, orders)
 
 
 def answer(quick: int) -> Explanation:
     domain = load_scenario("sar-1")
     system = PLANNER.plan(domain)
     assert system.allocation["D3"] == ["dumptruck1"]  # the direct application leaves D3 uncovered
-    context = explain_context(SlowPlanner(quick))
+    context = explain_context(SlowPlanner(PLANNER, quick, LIMIT + 0.3))
     return pipeline.explain(domain, system, [Why(robot="dumptruck1", task="D3")],
                             CmaoeExplainer(CmaoeOptions(time_limit=LIMIT)), "cmaoe", context)
 

@@ -130,12 +130,7 @@ def test_small_visibility_graphs_get_scipys_shortest_paths_without_scipy(seed: i
         g = _Polygons(world)
         n = len(g.corners)
         assert n <= SMALL_GRAPH
-        i, j = np.triu_indices(n, k=1)
-        keep = g._tangent(i, g.corners[j]) & g._tangent(j, g.corners[i])
-        i, j = i[keep], j[keep]
-        ok = ~g._blocked(g.corners[i], g.corners[j])
-        i, j = i[ok], j[ok]
-        w = np.hypot(*(g.corners[i] - g.corners[j]).T)
+        i, j, w = g.visible_edges()
         dist, pred = shortest_path(csr_matrix((w, (i, j)), shape=(n, n)), method="D", directed=False,
                                    return_predecessors=True)
         mine = all_pairs(n, i, j, w)

@@ -5,48 +5,29 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Sequence
 
 import pytest
+from conftest import SlowPlanner
 from explain_support import PLANNER, context, plan, scenario
 
 from cemrs_core import pipeline
-from cemrs_core.deadline import check_deadline
-from cemrs_core.domain import Domain
 from cemrs_core.errors import CemrsError
 from cemrs_core.explanation import Explanation
 from cemrs_core.foil import parse_foil
 from cemrs_core.plugin.protocols import ExplainContext
-from cemrs_core.solution import Allocation, Solution
 from cemrs_explain.explainer import CemrsExplainer
 from cemrs_explain.timelimit import TIME_LIMIT
 
 LIMIT = 1.5  # s; a slow call sleeps longer than this, a quick one (sar-1) takes milliseconds
 
 
-class SlowPlanner:
-    """The real planner, whose completions after the first ``quick`` ones sleep past LIMIT
-    and then meet the deadline in their path search, as a huge map's would."""
-
-    def __init__(self, quick: int) -> None:
-        self.quick, self.calls = quick, 0
-
-    def plan(self, domain: Domain) -> Solution:
-        return PLANNER.plan(domain)
-
-    def complete(self, domain: Domain, allocation: Allocation,
-                 orders: Sequence[tuple[str, str]] | None = None) -> Solution:
-        self.calls += 1
-        if self.calls > self.quick:
-            time.sleep(LIMIT + 0.3)
-            check_deadline()  # PathsTimeout: the explainer's deadline reached into the planner
-        return PLANNER.complete(domain, allocation, orders)
 
 
 def slow_context(quick: int) -> ExplainContext:
     real = context()
-    return ExplainContext(planner=SlowPlanner(quick), planner_name="slow", comparator=real.comparator,
-                          filter=real.filter, renderer=real.renderer, threshold=real.threshold)
+    return ExplainContext(planner=SlowPlanner(PLANNER, quick, LIMIT + 0.3), planner_name="slow",
+                          comparator=real.comparator, filter=real.filter, renderer=real.renderer,
+                          threshold=real.threshold)
 
 
 def answer(foil: str, quick: int, limit: float = LIMIT) -> Explanation:

@@ -7,8 +7,9 @@ be swapped: a comparator (``cemrs``, lists the factors F), a critical-factor fil
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from cemrs_core.plugin import lazy_getattr
 
 if TYPE_CHECKING:
     from cemrs_explain.comparator import CemrsComparator
@@ -22,13 +23,7 @@ _WHERE = {
     "ThresholdFilter": "cemrs_explain.threshold",
 }
 
-
-def __getattr__(name: str) -> Any:
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_WHERE[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_getattr(globals(), _WHERE)
 
 
 __all__ = ["CemrsComparator", "CemrsExplainer", "ThresholdFilter"]

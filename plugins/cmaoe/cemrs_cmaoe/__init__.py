@@ -7,8 +7,9 @@ table of the objective. See ``docs/explainer-cmaoe.md``.
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from cemrs_core.plugin import lazy_getattr
 
 if TYPE_CHECKING:
     from cemrs_cmaoe.explainer import CmaoeExplainer
@@ -29,13 +30,7 @@ _WHERE = {
     "property_of": "cemrs_cmaoe.property",
 }
 
-
-def __getattr__(name: str) -> Any:
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_WHERE[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_getattr(globals(), _WHERE)
 
 
 __all__ = [

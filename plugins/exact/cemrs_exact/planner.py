@@ -9,8 +9,9 @@ and each robot's order, so it keeps the core's timing semantics exactly; ``stats
 (makespan - lower bound) / makespan, 0 when the optimum is proven.
 
 ``time_limit`` bounds the whole call (issue 14): the map's shortest paths are found under
-the core's ``paths_deadline``, a hint planner with a ``time_limit`` option gets at most
-the time left, and CP-SAT only what the hint leaves. When the paths (or the hint) take
+the core's ``paths_deadline``, the hint planner runs under that same deadline (it cannot
+extend it; ITAGS stops its search and its solver there), and CP-SAT gets what the hint
+leaves. When the paths (or the hint) take
 all of it before any plan exists, the answer is infeasible with a ``search_limit`` cause
 of kind ``time``; with a plan in hand it is the best plan so far.
 """
@@ -48,30 +49,16 @@ from cemrs_exact.travel import Travel, travel_of
 _PLUGINS: dict[tuple[str, ...], Plugins] = {}  # per set of disabled entry points, loaded once
 
 
-def _planner(name: str, seed: int, seconds: float) -> Planner:
+def _planner(name: str, seed: int) -> Planner:
     """Planner ``name`` from the plugin manager: first with only the entry point of that
     name loaded (importing every plugin costs seconds), else with every one the user has
-    not disabled; with at most ``seconds`` of ``time_limit`` if it has that option.
-    Raises ``PluginError`` when none provides it."""
+    not disabled. Raises ``PluginError`` when none provides it."""
     off = [n.strip() for n in os.environ.get("CEMRS_DISABLE_PLUGINS", "").split(",") if n.strip()]
     others = [ep.name for ep in md.entry_points(group="cemrs") if ep.name != name]
     try:
-        return _made(_loaded(sorted({*off, *others})), name, seed, seconds)
+        return _loaded(sorted({*off, *others})).planner(name, seed=seed)
     except PluginError:
-        return _made(_loaded(sorted(set(off))), name, seed, seconds)
-
-
-def _made(plugins: Plugins, name: str, seed: int, seconds: float) -> Planner:
-    """The planner with its own options, but its ``time_limit`` (if its options have one)
-    cut to ``seconds`` when that is shorter: a hint that ends in time plans as it did."""
-    planner = plugins.planner(name, seed=seed)
-    own = getattr(getattr(planner, "options", None), "time_limit", None)
-    if isinstance(own, int | float) and not isinstance(own, bool) and seconds < own:
-        try:
-            return plugins.planner(name, {"time_limit": repr(max(seconds, 1e-3))}, seed=seed)
-        except OptionError:  # a range of its own refuses it: its default, under the paths deadline
-            return planner
-    return planner
+        return _loaded(sorted(set(off))).planner(name, seed=seed)
 
 
 def _loaded(disable: list[str]) -> Plugins:
@@ -163,7 +150,7 @@ class ExactPlanner:
             stats["hint"] = "none (no time left)"
             return None
         try:
-            planner = _planner(name, self.seed, seconds)
+            planner = _planner(name, self.seed)
         except PluginError as exc:  # not installed (or disabled): CP-SAT starts alone
             stats["hint"] = f"none ({' '.join(str(exc).split())})"
             return None

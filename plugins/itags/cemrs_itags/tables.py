@@ -10,7 +10,6 @@ whose speeds were edited gets the same paths back from the motion cache.
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -38,9 +37,6 @@ class Tables:
     start_time: list[list[float]] = field(default_factory=list)  # [n][m] start_n -> origin_m
     move_time: list[list[list[float]]] = field(default_factory=list)  # [n][a][b] end_a -> origin_b
     task_len: dict[Mobility, list[float]] = field(default_factory=dict)  # origin_m -> end_m
-    # When planning began: the search's time_limit counts from here, so building the
-    # motion tables (OMPL's roadmap included) spends the same budget.
-    started: float = field(default_factory=time.perf_counter)
 
     @property
     def n_robots(self) -> int:

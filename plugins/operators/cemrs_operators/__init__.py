@@ -9,8 +9,9 @@ value it is shown; ``human`` does the same with a person's misses and slips. See
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from cemrs_core.plugin import lazy_getattr
 
 if TYPE_CHECKING:
     from cemrs_operators.expectant import Expectant, same_value
@@ -26,13 +27,7 @@ _WHERE = {
     "same_value": "cemrs_operators.expectant",
 }
 
-
-def __getattr__(name: str) -> Any:
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_WHERE[name]), name)
-    globals()[name] = value
-    return value
+__getattr__ = lazy_getattr(globals(), _WHERE)
 
 
 __all__ = ["Expectant", "ExpectantOptions", "Human", "HumanOptions", "same_value"]

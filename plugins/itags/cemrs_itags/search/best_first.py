@@ -13,18 +13,18 @@ deterministic. The goal is the first popped node with APR 0, a robot on every ta
 valid schedule. Opt-in (``goal_nodes`` > 0): the search then goes on for that many more
 expansions, shortest filled makespan first, and returns the shortest goal it met.
 
-The search stops at ``node_budget`` expansions or ``time_limit`` seconds; it then
-returns the best goal node generated so far (lowest score) or, when there is none,
-fills the best popped node (lowest APR, then score) greedily, each step taking the
-child of lowest score; the result says which limit stopped it (``exhausted`` when the
-open list ran empty first).
+The search stops at ``node_budget`` expansions or at the call's deadline (``time_limit``
+from the start of the call, under the core's ``paths_deadline``, or an earlier one of a
+caller); it then returns the best goal node generated so far (lowest score) or, when there
+is none, fills the best popped node (lowest APR, then score): greedily, each step taking
+the child of lowest score, or at the deadline with the default plan's coalitions at once.
+The result says which limit stopped it (``exhausted`` when the open list ran empty first).
 """
 
 from __future__ import annotations
 
 import heapq
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,7 +32,7 @@ import numpy as np
 from cemrs_core.plugin import EPS
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.listsched import Coverage, Precedence
-from cemrs_itags.search.fill import Coalitions, Filler
+from cemrs_itags.search.fill import Coalitions, Filler, out_of_time
 from cemrs_itags.search.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
 from cemrs_itags.tables import Tables
 
@@ -91,7 +91,6 @@ class AllocationSearch:
         self._counter = 0
 
     def run(self) -> SearchResult:
-        deadline = self.t.started + self.opts.time_limit  # the whole call, tables included
         root = self._node(tuple(() for _ in range(self.t.n_tasks)), self.Y.copy())
         heap: list[tuple[tuple[float, float], int, _Node]] = [(root.key(), self._tick(), root)]
         seen = {root.coalitions}
@@ -103,13 +102,13 @@ class AllocationSearch:
             if expanded >= self.opts.node_budget:
                 limit = "nodes"
                 break
-            if time.perf_counter() > deadline:
+            if out_of_time():  # the call's deadline (ITAGS's time_limit, or an earlier caller's)
                 limit = "time"
                 break
             _, _, node = heapq.heappop(heap)
             if self._is_goal(node):
                 if self.opts.goal_nodes > 0:
-                    node, more = self._refine(node, heap, seen, deadline)
+                    node, more = self._refine(node, heap, seen)
                     expanded += more
                 return self._result(node.coalitions, expanded, len(seen), None)
             expanded += 1
@@ -128,7 +127,7 @@ class AllocationSearch:
         return self._result(found, expanded, len(seen), limit or "exhausted")
 
     def _refine(self, goal: _Node, heap: list[tuple[tuple[float, float], int, _Node]],
-                seen: set[Coalitions], deadline: float) -> tuple[_Node, int]:
+                seen: set[Coalitions]) -> tuple[_Node, int]:
         """The opt-in phase after the first goal (``goal_nodes`` > 0): the open nodes are
         re-ordered by ``_Node.refine_key``, nodes not shorter than the best goal are
         dropped, and up to ``goal_nodes`` more are expanded; the goal of least makespan
@@ -137,7 +136,7 @@ class AllocationSearch:
         ordered = [(n.refine_key(), tick, n) for _, tick, n in heap]
         heapq.heapify(ordered)
         expanded = 0
-        while ordered and expanded < self.opts.goal_nodes and time.perf_counter() <= deadline:
+        while ordered and expanded < self.opts.goal_nodes and not out_of_time():
             _, _, node = heapq.heappop(ordered)
             if not _better_goal(node, best):
                 continue

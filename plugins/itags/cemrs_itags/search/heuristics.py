@@ -18,11 +18,11 @@
 
 from __future__ import annotations
 
-import heapq
 import math
 
 import numpy as np
 
+from cemrs_itags.scheduling.listsched import Precedence
 from cemrs_itags.tables import Tables
 
 
@@ -34,24 +34,12 @@ def apr(required: np.ndarray, provided: np.ndarray) -> float:
 
 
 def lambda_best(tables: Tables) -> float:
-    # Kahn's order, least index first (networkx's lexicographical order, without importing
-    # networkx on every plan: 0.35 s of a 4x7 plan's start-up)
-    successors: list[list[int]] = [[] for _ in range(tables.n_tasks)]
-    waiting = [0] * tables.n_tasks
-    for a, b in tables.precedence:
-        successors[a].append(b)
-        waiting[b] += 1
-    ready = [m for m in range(tables.n_tasks) if waiting[m] == 0]
-    heapq.heapify(ready)
+    order = Precedence.of(tables.n_tasks, tables.precedence)
     longest = [0.0] * tables.n_tasks
-    while ready:
-        m = heapq.heappop(ready)
+    for m in reversed(order.backward):  # every task after the tasks before it
         longest[m] += tables.work[m]
-        for b in successors[m]:
+        for b in order.succ[m]:
             longest[b] = max(longest[b], longest[m])
-            waiting[b] -= 1
-            if waiting[b] == 0:
-                heapq.heappush(ready, b)
     return max(longest, default=0.0)
 
 
