@@ -9,7 +9,10 @@ packages: their exports resolve when first asked for, so listing commands loads 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Mapping
+import sys
+import types
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from typing import Any
 
 
@@ -26,3 +29,52 @@ def lazy_getattr(namespace: dict[str, Any], where: Mapping[str, str]) -> Callabl
         return value
 
     return __getattr__
+
+
+class _StandInType(type):
+    """A stand-in class: ``isinstance``, ``issubclass`` and calls go to the real class."""
+
+    def __instancecheck__(cls, obj: Any) -> bool:
+        # no instance of a module's class exists before the module is imported
+        real = sys.modules.get(cls.__module__)
+        return isinstance(real, types.ModuleType) and not isinstance(real, _Deferred) and isinstance(
+            obj, getattr(real, cls.__name__))
+
+    def __subclasscheck__(cls, sub: type) -> bool:
+        return issubclass(sub, getattr(importlib.import_module(cls.__module__), cls.__name__))
+
+    def __call__(cls, *args: Any, **kwargs: Any) -> Any:
+        return getattr(importlib.import_module(cls.__module__), cls.__name__)(*args, **kwargs)
+
+
+class _Deferred(types.ModuleType):
+    """A module that imports the real one on the first name asked of it."""
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(importlib.import_module(self.__name__), name)
+
+
+@contextmanager
+def deferred_module(name: str, *classes: str) -> Iterator[None]:
+    """While the block runs, ``import name`` gives a stand-in that imports the real module on
+    first use; ``classes`` are its names read at import time (in annotations, say), served by
+    stand-in classes that import it only when called or asked about a real object. After the
+    block, ``import name`` is the real module again.
+
+    OR-tools' ``cp_model`` imports pandas (0.3 s) for its pandas helpers alone::
+
+        with deferred_module("pandas", "Index", "Series"):
+            from ortools.sat.python import cp_model
+    """
+    if name in sys.modules:
+        yield
+        return
+    stand_in = _Deferred(name)
+    for cls in classes:
+        setattr(stand_in, cls, _StandInType(cls, (), {"__module__": name}))
+    sys.modules[name] = stand_in
+    try:
+        yield
+    finally:
+        if sys.modules.get(name) is stand_in:
+            del sys.modules[name]

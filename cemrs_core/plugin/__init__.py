@@ -32,7 +32,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from cemrs_core.lazy import lazy_getattr
+from cemrs_core.lazy import deferred_module, lazy_getattr
 from cemrs_core.plugin.hookspecs import hookimpl
 
 if TYPE_CHECKING:
@@ -296,7 +296,7 @@ __all__ = [
     "apply_foils", "binary_traits", "builtin_names", "check_solution", "coverage_causes", "covers",
     "deficits", "describe_cause", "describe_cause_in", "differences", "explain_json", "find_cycle",
     "global_options", "guard",
-    "hookimpl", "lazy_getattr", "load_grid", "load_scenario", "load_with_truth", "merge_causes", "parse_entry",
+    "deferred_module", "hookimpl", "lazy_getattr", "load_grid", "load_scenario", "load_with_truth", "merge_causes", "parse_entry",
     "parse_foil", "parse_scenario", "parse_truth", "plan_json", "precedence_causes", "provided",
     "relative_change", "reveal", "revealed_by_causes", "run_operator", "save_scenario",
     "scenario_yaml", "schedule_allocation", "score", "shortfall", "task_entries", "task_order",

@@ -38,7 +38,9 @@ def test_listing_commands_import_nothing_heavy(args: tuple[str, ...]) -> None:
 
 def test_options_and_planning_load_what_they_use() -> None:
     assert "pydantic" in loaded("plugins", "--options")  # the options models
-    assert {"pydantic", "numpy"} <= loaded("plan", "sar-1")
+    planning = loaded("plan", "sar-1")
+    assert {"pydantic", "numpy", "ortools"} <= planning
+    assert "pandas" not in planning  # CP-SAT's pandas helpers are never called (cpsat.py)
 
 
 def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
@@ -48,3 +50,39 @@ def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
     for name in builtin_names():
         domain, listed = load_scenario(name), summary(name)
         assert (listed.title, listed.robots, listed.tasks) == (domain.name, len(domain.robots), len(domain.tasks))
+
+
+DEFERRED = """
+import sys
+from cemrs_core.lazy import deferred_module
+with deferred_module("difflib", "SequenceMatcher"):
+    import difflib
+    Stand = difflib.SequenceMatcher  # what a module reads at import time, as cp_model reads pd.Index
+print("during", type(difflib).__name__)
+print("after", "difflib" in sys.modules)
+print("isinstance before import", isinstance(1, Stand))
+made = Stand(None, "ab", "ac")  # a call imports the real module
+import difflib as real
+print("real", type(made) is real.SequenceMatcher, isinstance(made, Stand), issubclass(real.SequenceMatcher, Stand))
+print("attribute", difflib.Differ is real.Differ)
+"""
+
+
+def test_a_deferred_module_is_the_real_one_once_used() -> None:
+    out = subprocess.run([sys.executable, "-c", DEFERRED], capture_output=True, text=True, check=True)
+    assert out.stdout.splitlines() == ["during _Deferred", "after False", "isinstance before import False",
+                                       "real True True True", "attribute True"]
+
+
+def test_cp_sat_pandas_helpers_still_work_after_the_deferred_import() -> None:
+    code = """
+from cemrs_itags.scheduling.cpsat import cp_model
+import pandas as pd
+model = cp_model.CpModel()
+xs = model.new_int_var_series("x", pd.Index(range(3)), 0, 5)
+model.maximize(sum(xs))
+solver = cp_model.CpSolver()
+print(type(xs).__name__, solver.solve(model) == cp_model.OPTIMAL, list(solver.values(xs)))
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["Series", "True", "[5,", "5,", "5]"]

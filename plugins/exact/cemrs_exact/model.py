@@ -30,7 +30,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from ortools.sat.python import cp_model
+from cemrs_exact.cpsat import cp_model
 
 from cemrs_core.plugin import Domain
 from cemrs_exact.travel import Travel

@@ -25,7 +25,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from ortools.sat.python import cp_model
+from cemrs_exact.cpsat import cp_model
 
 from cemrs_core.plugin import (
     Allocation,

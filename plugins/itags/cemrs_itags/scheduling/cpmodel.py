@@ -16,7 +16,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from ortools.sat.python import cp_model
+from cemrs_itags.scheduling.cpsat import cp_model
 
 from cemrs_core.plugin import time_left
 from cemrs_itags.scheduling.timing import Schedule

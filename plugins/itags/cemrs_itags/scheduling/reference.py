@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ortools.sat.python import cp_model
+from cemrs_itags.scheduling.cpsat import cp_model
 
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.cpmodel import (

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ortools.sat.python import cp_model
+from cemrs_itags.scheduling.cpsat import cp_model
 
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.cpmodel import add_schedule_hint, build_model, routes_of, solver_for

@@ -43,7 +43,7 @@ class Repair:
 def repair(tables: Tables, options: ItagsOptions, plan: Coalitions, incumbent: Schedule,
            free: Collection[int], deterministic_seconds: float, seed: int) -> Repair:
     """The best plan CP-SAT finds with the coalitions of ``free`` chosen anew."""
-    from ortools.sat.python import cp_model
+    from cemrs_itags.scheduling.cpsat import cp_model
 
     model = cp_model.CpModel()
     q, y = tables.domain.Q, tables.domain.Y
