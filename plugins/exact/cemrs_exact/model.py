@@ -30,9 +30,8 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from cemrs_exact.cpsat import cp_model
-
 from cemrs_core.plugin import Domain
+from cemrs_exact.cpsat import cp_model
 from cemrs_exact.travel import Travel
 
 Member = bool | cp_model.IntVar

@@ -25,8 +25,6 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from cemrs_exact.cpsat import cp_model
-
 from cemrs_core.plugin import (
     Allocation,
     Domain,
@@ -42,6 +40,7 @@ from cemrs_core.plugin import (
     paths_deadline,
     schedule_allocation,
 )
+from cemrs_exact.cpsat import cp_model
 from cemrs_exact.model import JointModel, add_hint, build, candidates, solution_of
 from cemrs_exact.options import ExactOptions
 from cemrs_exact.travel import Travel, travel_of
@@ -185,6 +184,7 @@ class ExactPlanner:
         params.random_seed = self.seed
         params.max_deterministic_time = deterministic
         params.max_time_in_seconds = max(wall, 0.05)
+        params.catch_sigint_signal = False  # Ctrl-C stops cemrs (CP-SAT's handler aborts the process after)
         status = solver.solve(jm.model)
         stats["solver_status"] = solver.status_name(status).lower()
         stats["deterministic_time_used"] = round(solver.response_proto.deterministic_time, 3)

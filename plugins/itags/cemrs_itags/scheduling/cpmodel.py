@@ -16,9 +16,8 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from cemrs_itags.scheduling.cpsat import cp_model
-
 from cemrs_core.plugin import time_left
+from cemrs_itags.scheduling.cpsat import cp_model
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.tables import Tables
 
@@ -186,6 +185,9 @@ def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:
     # presolve probing costs wall time its deterministic clock barely counts (seconds at
     # 10x20); the models here are solved as well without it
     solver.parameters.cp_model_probing_level = 0
+    # Ctrl-C stops cemrs, not the search: CP-SAT's own handler would return a cut plan, and it
+    # aborts the process (std::bad_function_call) on a Ctrl-C after the solve
+    solver.parameters.catch_sigint_signal = False
     left = time_left()
     if left is not None:  # the call's time limit is a wall-clock cap too (it binds only when reached)
         solver.parameters.max_time_in_seconds = max(0.001, left)

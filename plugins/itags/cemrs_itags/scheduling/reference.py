@@ -12,8 +12,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cemrs_itags.scheduling.cpsat import cp_model
-
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.cpmodel import (
     TRAIT_SCALE,
@@ -23,6 +21,7 @@ from cemrs_itags.scheduling.cpmodel import (
     routes_of,
     solver_for,
 )
+from cemrs_itags.scheduling.cpsat import cp_model
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
 from cemrs_itags.search.heuristics import lambda_worst
 from cemrs_itags.tables import Tables

@@ -13,10 +13,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from cemrs_itags.scheduling.cpsat import cp_model
-
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.cpmodel import add_schedule_hint, build_model, routes_of, solver_for
+from cemrs_itags.scheduling.cpsat import cp_model
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
 from cemrs_itags.search.heuristics import lambda_worst
