@@ -84,6 +84,17 @@ def test_mistakes_are_one_line_and_nothing_runs(tmp_path, capsys):
     assert not out.exists()
 
 
+def test_a_scheduler_that_cannot_be_reached_leaves_nothing_behind(tmp_path, capsys):
+    out, kept = tmp_path / "new", tmp_path / "kept"
+    kept.mkdir()
+    for folder in (out, kept):
+        line = error_line(cemrs(capsys, "study", "--study", "--operator", "expectant", "--seeds", "1",
+                                "-o", str(folder), "--scheduler", "tcp://127.0.0.1:9"))
+        assert line.startswith("cemrs: error: cannot reach the Dask scheduler at tcp://127.0.0.1:9")
+    assert not out.exists()  # the folder it made is gone again, and no runs.csv was started
+    assert kept.is_dir() and not any(kept.iterdir())  # the user's own folder stays
+
+
 def test_the_study_plugin_adds_corrupt_study_and_ablate_z():
     plugins = Plugins.load()
     ours = {s.name for s in plugins.subcommands() if plugins.owner("subcommand", s.name) == "study"}

@@ -136,3 +136,36 @@ def test_explainer_and_operator_labels_carry_options():
     assert [r.explainer for r in rows] == ["cemrs:style=paper", "cemrs"] and not any(r.error for r in rows)
     bad = run_one(RunSpec("sar-1", (1, 0, 0), "1", "cemrs:styel=paper", "expectant", 0))
     assert "unknown option 'styel'" in bad.error
+
+
+CTRL_C = """
+import os, signal, subprocess, sys, time
+from pathlib import Path
+csv = Path(sys.argv[1]) / "runs.csv"
+cmd = [sys.executable, "-c", "from cemrs_core.cli.main import main; main()", "study", "--study", "--operator", "expectant",
+       "--seeds", "10", "-o", sys.argv[1], "--workers", "2"]
+# its own process group, as a terminal's foreground job, with Ctrl-C not ignored
+p = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                     preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+deadline = time.time() + 240
+while time.time() < deadline and p.poll() is None and len(csv.read_text().splitlines() if csv.exists() else []) < 3:
+    time.sleep(0.2)
+os.killpg(p.pid, signal.SIGINT)  # what Ctrl-C does: every process of the group gets it
+out, err = p.communicate(timeout=120)
+print(p.returncode)
+print(err.decode())
+"""
+
+
+def test_ctrl_c_on_a_local_cluster_stops_the_study_with_one_line(tmp_path):
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", CTRL_C, str(tmp_path / "out")], capture_output=True, text=True,
+                          timeout=400, check=True)
+    code, *err = done.stdout.splitlines()
+    assert code == "130"
+    words = [ln for ln in err if ln.strip() and "runs" not in ln]  # the progress bar aside
+    assert words == ["cemrs: aborted"]  # no worker's traceback, no C++ abort from CP-SAT's handler
+    kept = read_rows(tmp_path / "out" / "runs.csv")
+    assert 2 <= len(kept) < 60 and not any(r.error for r in kept)  # finished runs are kept, to resume from

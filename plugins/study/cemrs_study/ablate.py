@@ -29,7 +29,7 @@ import click
 
 from cemrs_core.plugin import CemrsError, Plugins, RunRow, global_options, write_atomic
 from cemrs_study import runner
-from cemrs_study.cliutil import drop_params, group_value
+from cemrs_study.cliutil import drop_params, group_value, output_folder
 from cemrs_study.commands import UNSUPPORTED, file_specs
 from cemrs_study.knee import find_knee
 from cemrs_study.summary import fixed_pct, injected, rnd
@@ -110,13 +110,10 @@ def run_ablation(out: Path, *, explainer: str, operator: str, seeds: int, zs: Se
     if study:
         specs += [replace(s, seed=s.seed + first_seed) for s in
                   runner.study_specs([explainer], [operator], seeds, thresholds=zs, budget=budget, planner=planner)]
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise CemrsError(f"{out}: cannot create: {exc.strerror or exc}") from None
     csv_path = out / "runs.csv"
-    rows = (run_many or runner.run_many)(specs, csv_path=csv_path, scheduler=scheduler, workers=workers,
-                                          in_process=in_process, progress=progress)
+    with output_folder(out):
+        rows = (run_many or runner.run_many)(specs, csv_path=csv_path, scheduler=scheduler, workers=workers,
+                                              in_process=in_process, progress=progress)
     doc = ablation(rows, zs, explainer=explainer, operator=operator, seeds=seeds)
     json_path = out / "ablation.json"
     write_atomic(json_path, json.dumps(doc, sort_keys=True, indent=2) + "\n", force=True)  # derived: rewritten

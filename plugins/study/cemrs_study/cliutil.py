@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import click
+
+from cemrs_core.plugin import CemrsError
 
 
 def drop_params(command: click.Command, *names: str) -> click.Command:
@@ -21,3 +26,21 @@ def group_value(ctx: click.Context, name: str) -> Any:
     """A global option as given before the command (``cemrs --seed 3 corrupt ...``), or None."""
     root = ctx.find_root()
     return None if root is ctx else root.params.get(name)
+
+
+@contextlib.contextmanager
+def output_folder(path: Path) -> Iterator[None]:
+    """Create ``path`` now (an unwritable place is refused before any run), and remove it
+    again if the command then fails with the folder still empty, as a scheduler that
+    cannot be reached does."""
+    made = not path.exists()
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CemrsError(f"{path}: cannot create: {exc.strerror or exc}") from None
+    try:
+        yield
+    except BaseException:
+        if made and path.is_dir() and not any(path.iterdir()):
+            path.rmdir()
+        raise

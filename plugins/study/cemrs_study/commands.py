@@ -17,7 +17,7 @@ from typing import Any
 import click
 
 from cemrs_core.plugin import CemrsError, Plugins, global_options, load_with_truth, parse_ref
-from cemrs_study.cliutil import drop_params, group_value
+from cemrs_study.cliutil import drop_params, group_value, output_folder
 from cemrs_study.report import write_report
 from cemrs_study.runner import RunSpec, run_many, study_specs
 
@@ -118,12 +118,9 @@ def study_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, expla
     if study:
         specs += [replace(s, seed=s.seed + first)
                   for s in study_specs(chosen, dict.fromkeys(operators), seeds, zs, budget, planner)]
-    try:
-        output.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise CemrsError(f"{output}: cannot create: {exc.strerror or exc}") from None
     csv_path = output / "runs.csv"
-    rows = run_many(specs, csv_path=csv_path, scheduler=scheduler, workers=workers, in_process=in_process)
+    with output_folder(output):
+        rows = run_many(specs, csv_path=csv_path, scheduler=scheduler, workers=workers, in_process=in_process)
     failed = [r for r in rows if r.error]
     click.echo(f"cemrs: wrote {csv_path} ({len(rows)} runs, {len(failed)} failed)", err=True)
     if failed and len(failed) == len(rows):

@@ -149,19 +149,19 @@ def run_many(specs: Sequence[RunSpec], *, csv_path: Path | None = None, schedule
     are as the CSV holds them (floats to 4 decimals), whether run now or read back."""
     wanted = {s.key: s for s in specs}
     rows: dict[Key, tuple[RunRow, str, int]] = {}
-    if csv_path is not None:
-        if csv_path.exists():
-            rows = {k: v for k, v in _read_keyed(csv_path).items() if not (v[0].error and k in wanted)}
-        _rewrite(csv_path, rows)  # also drops a half-written last line before appending
+    if csv_path is not None and csv_path.exists():
+        rows = {k: v for k, v in _read_keyed(csv_path).items() if not (v[0].error and k in wanted)}
     todo = [spec for key, spec in sorted(wanted.items()) if key not in rows]
-    # workers first, so that a scheduler that cannot be reached is an error before any progress bar
-    with _execute(todo, scheduler, workers, in_process) as done, _appender(csv_path) as append, \
-            RunProgress(len(wanted), len(wanted) - len(todo), enabled=progress) as bar:
-        for spec, row in done:
-            row = _reread(row)  # as the CSV holds it, so a resumed study reports the same numbers
-            rows[spec.key] = (row, spec.planner, spec.budget)
-            append(row, spec.planner, spec.budget)
-            bar.advance(failed=bool(row.error))
+    # workers first: a scheduler that cannot be reached is an error before any file or progress bar
+    with _execute(todo, scheduler, workers, in_process) as done:
+        if csv_path is not None:
+            _rewrite(csv_path, rows)  # also drops a half-written last line before appending
+        with _appender(csv_path) as append, RunProgress(len(wanted), len(wanted) - len(todo), enabled=progress) as bar:
+            for spec, row in done:
+                row = _reread(row)  # as the CSV holds it, so a resumed study reports the same numbers
+                rows[spec.key] = (row, spec.planner, spec.budget)
+                append(row, spec.planner, spec.budget)
+                bar.advance(failed=bool(row.error))
     if csv_path is not None:
         _rewrite(csv_path, rows)
     return [rows[key][0] for key in sorted(wanted)]
@@ -198,6 +198,8 @@ def _finished(client: Any, todo: Sequence[RunSpec]) -> Iterator[tuple[RunSpec, R
 def _connect(scheduler: str | None, workers: int | None, runs: int) -> tuple[Any, Callable[[], None]]:
     from dask.distributed import Client, LocalCluster  # Dask starts only when a study runs on it
 
+    from cemrs_study.workers import IgnoreCtrlC
+
     if scheduler is not None:
         try:
             client = Client(scheduler, timeout="10s")
@@ -215,6 +217,10 @@ def _connect(scheduler: str | None, workers: int | None, runs: int) -> tuple[Any
     cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
                            silence_logs=logging.ERROR)
     client = Client(cluster)
+    # The terminal sends Ctrl-C to every process of the group: this one stops the study and
+    # closes the cluster, and the workers (spawned ones reset what they inherit) ignore it
+    # rather than die mid-run printing their tracebacks.
+    client.register_plugin(IgnoreCtrlC(), name="cemrs-ignore-ctrl-c")
 
     def close() -> None:
         client.close()
