@@ -136,9 +136,11 @@ def plugins_cmd(ctx: click.Context, show_options: bool, **values: Any) -> None:
             click.echo(f"{kind:<16} {name:<12} {i.name:<14} {i.distribution} {i.version}")
             opts = _options(plugins, kind, name) if show_options else {}
             if opts:
-                flag = f"--{kind}-opt"
-                shown = ", ".join(f"{k}={v['default']}" for k, v in opts.items())
-                click.echo(textwrap.fill(f"{flag} {shown}", width=100, initial_indent=" " * 17,
+                if kind == "operator":  # cemrs study --operator NAME:K=V,... (several operators per run)
+                    line = f"--operator {name}:" + ",".join(f"{k}={v['default']}" for k, v in opts.items())
+                else:
+                    line = f"--{kind}-opt " + ", ".join(f"{k}={v['default']}" for k, v in opts.items())
+                click.echo(textwrap.fill(line, width=100, initial_indent=" " * 17,
                                          subsequent_indent=" " * 19))
         if i.error:
             click.echo(f"{'(failed)':<16} {'-':<12} {i.name:<14} {i.distribution} {i.version}: {i.error}")

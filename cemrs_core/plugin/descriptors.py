@@ -84,7 +84,7 @@ class ExplainerSpec(_Optioned):
 
 @dataclass(frozen=True)
 class OperatorSpec(_Optioned):
-    """``factory(options, seed)`` makes an Operator; ``options`` validates ``--operator-opt``."""
+    """``factory(options, seed)`` makes an Operator; ``options`` validates ``--operator NAME:key=value,...``."""
 
     factory: Callable[[Any, int], Operator] = field(repr=False)
     options: type[BaseModel] | str = NO_OPTIONS

@@ -159,7 +159,7 @@ def test_explaining_an_infeasible_plan_says_why_there_is_nothing_to_contrast(tmp
 
 def test_plugins_shows_each_planner_and_explainer_option_with_its_default():
     text = run_cli("plugins", "--options").stdout
-    assert "--planner-opt w_apr=0.5, w_nsq=0.5" in text and "--operator-opt patience=20" in text
+    assert "--planner-opt w_apr=0.5, w_nsq=0.5" in text and "--operator expectant:patience=20,diagnose=False" in text
     plain = run_cli("plugins").stdout  # the quick listing names the flag instead
     assert "--planner-opt" not in plain and "cemrs plugins --options" in plain
     data = json.loads(run_cli("plugins", "--format", "json").stdout)

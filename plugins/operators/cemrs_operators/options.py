@@ -1,4 +1,4 @@
-"""The operators' options, settable as ``--operator-opt key=value``.
+"""The operators' options, set as ``cemrs study --operator NAME:key=value,...``.
 
 The human's defaults are a plausible simulated person, not fitted to the paper's study
 (whose participants fixed 62.7% of the injected errors with CE-MRS and made 1.33
