@@ -137,6 +137,8 @@ def test_failed_runs_are_counted_and_left_out(rows):
     s = summarise([*rows, failed])
     assert s["failed"] == 1 and group(s, "cemrs")["failed"] == 1
     assert group(s, "cemrs")["fixed_pct"] == group(summarise(rows), "cemrs")["fixed_pct"]
+    scored = sum(1 for r in rows if r.explainer == "cemrs")
+    assert f"- cemrs / expectant / Z = 0.1: {scored} runs scored (1 more failed), " in markdown(s)
 
 
 def test_each_threshold_is_a_group_of_its_own(rows):

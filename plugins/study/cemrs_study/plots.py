@@ -144,17 +144,18 @@ def repairs_vs_remaining(path: Path, by_key: Mapping[Key, Sequence[RunRow]]) -> 
                 points[explainer] = Counter((r.remaining, r.repairs) for r in rows)
                 xmax = max(xmax, *(r.remaining for r in rows))
                 ymax = max(ymax, *(r.repairs for r in rows))
+        layers: list[tuple[int, int, float, int]] = []  # (-runs, explainer, x, y): the largest drawn first
         for j, explainer in enumerate(explainers):
             if explainer not in points:
                 continue
-            pts = sorted(points[explainer].items())
-            xs = [x + _dodge(explainer, (x, y), points) for (x, y), _ in pts]
-            ax.scatter(xs, [y for (_, y), _ in pts], s=[32 * n for _, n in pts], marker=MARKERS[j % len(MARKERS)],
-                       color=colour[explainer], alpha=0.75, edgecolors="black", linewidths=0.5, zorder=3)
+            layers += [(-n, j, x + _dodge(explainer, (x, y), points), y) for (x, y), n in points[explainer].items()]
             runs = sum(points[explainer].values())
             handles.append(Line2D([], [], marker=MARKERS[j % len(MARKERS)], color=colour[explainer],
                                   markeredgecolor="black", linestyle="none", markersize=8,
                                   label=f"{explainer} ({runs} runs)"))
+        for minus, j, x, y in sorted(layers):  # so a small marker is never hidden under a large one
+            ax.scatter([x], [y], s=[-32 * minus], marker=MARKERS[j % len(MARKERS)], color=colour[explainers[j]],
+                       alpha=0.75, edgecolors="black", linewidths=0.5, zorder=3)
         for n in sorted(totals):
             ax.plot([0, n], [n, 0], linestyle="--", color="dimgrey", linewidth=1.2, zorder=2)
             xmax, ymax = max(xmax, n), max(ymax, n)

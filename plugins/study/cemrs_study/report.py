@@ -122,7 +122,7 @@ def _what_was_run(summary: dict[str, Any]) -> list[str]:
     for g in summary["groups"]:
         inj, fixed = g["injected"], g["fixed"]
         out.append(f"- {g['explainer']} / {g['operator']} / Z = {g['threshold']:g}: {g['runs']} runs"
-                   + (f" ({g['failed']} failed)" if g["failed"] else "")
+                   + (f" scored ({g['failed']} more failed)" if g["failed"] else "")
                    + f", {inj['total']} errors injected ({inj['robot']} robot-trait, {inj['task']} task-requirement, "
                    f"{inj['speed']} robot-speed), {fixed['total']} fixed, {g['introduced']} introduced, "
                    f"{g['foils']['total']} foils, {g['repairs']['total']} repairs")
