@@ -41,6 +41,7 @@ class JinjaRenderer:
     def __init__(self, pack: TemplatePackSpec, override_dir: Path | None = None,
                  fallback: TemplatePackSpec | None = None) -> None:
         self.name = pack.name
+        self._override = override_dir
         loaders: list[jinja2.BaseLoader] = []
         if override_dir is not None:
             if not override_dir.is_dir():
@@ -78,18 +79,20 @@ class JinjaRenderer:
             via = f" (included from '{template}')" if missing != template else ""
             raise PluginError(f"template pack '{self.name}' has no template '{missing}'{via}") from None
         except jinja2.TemplateSyntaxError as exc:
-            where = _stem(exc.name) or template
+            where = self._named(_stem(exc.name) or template)
             raise PluginError(
-                f"template pack '{self.name}', template '{where}' line {exc.lineno}: {exc.message}"
-            ) from None
+                f"template pack '{self.name}', template {where} line {exc.lineno}: {exc.message}") from None
         except jinja2.TemplateError as exc:
-            where = _failing_template(exc.__traceback__) or template
-            raise PluginError(f"template pack '{self.name}', template '{where}': {exc}") from None
+            where = self._named(_failing_template(exc.__traceback__) or template)
+            raise PluginError(f"template pack '{self.name}', template {where}: {exc}") from None
         except Exception as exc:  # a filter or value misused inside a template: still the pack's fault
-            where = _failing_template(exc.__traceback__) or template
-            raise PluginError(
-                f"template pack '{self.name}', template '{where}': {type(exc).__name__}: {exc}"
-            ) from None
+            where = self._named(_failing_template(exc.__traceback__) or template)
+            raise PluginError(f"template pack '{self.name}', template {where}: {type(exc).__name__}: {exc}") from None
+
+    def _named(self, template: str) -> str:
+        """'NAME', or 'NAME' (DIR/NAME.j2 from --template-dir) when the override folder holds it."""
+        own = self._override / f"{template}.j2" if self._override is not None else None
+        return f"'{template}' ({own} from --template-dir)" if own is not None and own.is_file() else f"'{template}'"
 
 
 def _stem(name: str | None) -> str | None:

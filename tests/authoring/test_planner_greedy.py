@@ -57,6 +57,21 @@ def test_greedy_plans_sar_1_with_a_makespan_near_itags(greedy: tuple[Path, dict[
     assert b["solution"]["makespan"] <= a["solution"]["makespan"] < 1.5 * b["solution"]["makespan"]
     text = run_cli("--planner", "greedy", "plan", "sar-1", env=greedy[1])
     assert text.returncode == 0 and "Routes:" in text.stdout and "done at" in text.stdout
+    said = (f"(makespan {a['solution']['makespan'] / 60:.2f} minutes, where\n"
+            f"ITAGS finds {b['solution']['makespan'] / 60:.2f})")
+    assert said in (ROOT / "docs" / "write-a-planner.md").read_text()  # the tutorial's numbers are today's
+
+
+def test_an_editable_install_as_the_tutorial_does_it_prints_no_warning(tmp_path: Path) -> None:
+    source = tmp_path / "src"
+    shutil.copytree(EXAMPLE, source, ignore=shutil.ignore_patterns("build", "*.egg-info", "__pycache__"))
+    result = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--no-deps", "--no-input", "--prefix", str(tmp_path / "env"),
+         "-e", str(source)], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+    assert result.returncode == 0, result.stdout + result.stderr
+    noise = [ln for ln in (result.stdout + result.stderr).splitlines()
+             if "warn" in ln.lower() and "Location 'file:" not in ln]
+    assert noise == [], "\n".join(noise)
 
 
 @pytest.mark.parametrize("explainer", ["cemrs", "cmaoe"])

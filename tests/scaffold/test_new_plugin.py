@@ -106,11 +106,18 @@ def test_new_plugin_writes_a_package_and_says_what_to_run_next(skeleton: Made) -
             assert "{{" not in text or path.suffix == ".j2", f"{path}: copier left a placeholder"
 
 
-def test_the_skeleton_installs_quietly(skeleton: Made) -> None:
-    assert skeleton.installed is not None
-    noise = [ln for ln in (skeleton.installed.stdout + skeleton.installed.stderr).splitlines()
-             if "warn" in ln.lower() and "Location 'file:" not in ln]  # the machine's pip index config
-    assert noise == [], "\n".join(noise)
+def test_the_skeleton_installs_quietly_editable_too(skeleton: Made, tmp_path: Path) -> None:
+    # pip install -e, as the skeleton's README says (into a prefix of its own: this
+    # environment stays as it is)
+    editable = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--no-deps", "--no-input", "--prefix", str(tmp_path / "env"),
+         "-e", str(skeleton.folder)], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+    assert editable.returncode == 0, editable.stdout + editable.stderr
+    for done in (skeleton.installed, editable):
+        assert done is not None
+        noise = [ln for ln in (done.stdout + done.stderr).splitlines()
+                 if "warn" in ln.lower() and "Location 'file:" not in ln]  # the machine's pip index config
+        assert noise == [], "\n".join(noise)
 
 
 def test_cemrs_plugins_lists_each_skeleton_from_its_distribution(made: dict[str, Made]) -> None:

@@ -54,19 +54,22 @@ def test_a_pack_without_the_explainers_template_is_named(plugin_site) -> None:
 def test_an_undefined_value_names_pack_template_and_value(tmp_path) -> None:
     (tmp_path / "cemrs_explanation.j2").write_text("{{ makespan.system|minutes }} {{ no_such_value }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
-    assert "template pack 'en', template 'cemrs_explanation'" in line and "no_such_value" in line
+    here = tmp_path / "cemrs_explanation.j2"  # the override that failed, not the pack's own template
+    assert f"template pack 'en', template 'cemrs_explanation' ({here} from --template-dir)" in line
+    assert "no_such_value" in line
 
 
 def test_a_syntax_error_names_pack_template_and_line(tmp_path) -> None:
     (tmp_path / "cemrs_explanation.j2").write_text("fine\n{% if %}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
-    assert "template pack 'en', template 'cemrs_explanation' line 2" in line
+    here = tmp_path / "cemrs_explanation.j2"
+    assert f"template pack 'en', template 'cemrs_explanation' ({here} from --template-dir) line 2" in line
 
 
 def test_an_error_in_an_included_part_names_that_part(tmp_path) -> None:
     (tmp_path / "cemrs_schedule.j2").write_text("{{ makespan.no_such_field }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
-    assert "template pack 'en', template 'cemrs_schedule'" in line
+    assert f"template pack 'en', template 'cemrs_schedule' ({tmp_path / 'cemrs_schedule.j2'} from --template-dir)" in line
 
 
 def test_a_missing_included_part_is_named(tmp_path) -> None:
@@ -84,7 +87,8 @@ def test_any_exception_inside_a_template_names_pack_and_template(tmp_path) -> No
     # a filter given the wrong type raises TypeError inside jinja2, not a TemplateError
     (tmp_path / "cemrs_schedule.j2").write_text("{{ makespan|minutes }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
-    assert "template pack 'en', template 'cemrs_schedule': TypeError" in line
+    here = tmp_path / "cemrs_schedule.j2"
+    assert f"template pack 'en', template 'cemrs_schedule' ({here} from --template-dir): TypeError" in line
     assert "explainer 'cemrs' failed" not in line
 
 
