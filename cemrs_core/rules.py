@@ -31,9 +31,22 @@ def provided(q: np.ndarray, members: Sequence[int]) -> np.ndarray:
     return q[list(members)].sum(axis=0) if len(members) else np.zeros(q.shape[1])
 
 
-def covers(q: np.ndarray, y: np.ndarray, members: Sequence[int]) -> bool:
-    """Whether the robots ``members`` (rows of Q) cover requirement vector ``y``."""
-    return bool(len(members)) and bool(np.all(provided(q, members) + EPS >= y))
+def covers(q: np.ndarray | Sequence[Sequence[float]], y: np.ndarray | Sequence[float],
+           members: Sequence[int]) -> bool:
+    """Whether the robots ``members`` (rows of Q) cover requirement vector ``y``.
+
+    A plain loop, not numpy: planners ask it in their inner loops about vectors of a few
+    traits, where numpy's per-call cost is most of the time, and may pass plain lists. The
+    sums are numpy's (row after row, in ``members`` order), so ``provided`` agrees."""
+    if not len(members):
+        return False
+    for u, need in enumerate(y):
+        got = 0.0
+        for n in members:
+            got += q[n][u]
+        if not got + EPS >= need:
+            return False
+    return True
 
 
 def shortfall(q: np.ndarray, y: np.ndarray, members: Sequence[int]) -> np.ndarray:

@@ -131,7 +131,9 @@ class _Search:
         self.questions = list(questions)
         self.a = system.alloc(domain).matrix(domain)
         self.target = application.allocation.matrix(domain)  # A', the distance is to it
-        self.q, self.y = np.asarray(domain.Q, dtype=float), np.asarray(domain.Y, dtype=float)
+        # plain floats: ``covers`` loops over a few traits, and numpy's scalars are slow there
+        self.q: list[list[float]] = np.asarray(domain.Q, dtype=float).tolist()
+        self.y: list[list[float]] = np.asarray(domain.Y, dtype=float).tolist()
         # each entry a question fixes, with its value and the last question that fixes it
         self.fixed: dict[Pair, tuple[int, int]] = {}
         for i, q in enumerate(self.questions):

@@ -12,7 +12,7 @@ from itertools import combinations
 
 import numpy as np
 
-from cemrs_core.plugin import EPS, Domain, covers
+from cemrs_core.plugin import Domain, covers
 
 
 class Coverage:
@@ -20,8 +20,9 @@ class Coverage:
 
     def __init__(self, domain: Domain, tick: Callable[[], None] | None = None) -> None:
         self.domain = domain
-        self._q = np.asarray(domain.Q, dtype=float)
-        self._y = np.asarray(domain.Y, dtype=float)
+        # plain floats: ``covers`` loops over a few traits, and numpy's scalars are slow there
+        self._q: list[list[float]] = np.asarray(domain.Q, dtype=float).tolist()
+        self._y: list[list[float]] = np.asarray(domain.Y, dtype=float).tolist()
         self.examined = 0  # coalitions whose coverage was tested
         self._tick = tick  # called every 1024 tests: the time limit holds in a long enumeration
 
@@ -35,12 +36,6 @@ class Coverage:
         """Indices of the tasks the allocation matrix leaves uncovered, in domain order."""
         return [m for m in range(len(self.domain.tasks))
                 if not self.covers(m, [int(n) for n in np.flatnonzero(matrix[m])])]
-
-    def shortfall(self, task: int, robots: Sequence[int]) -> list[tuple[str, float, float]]:
-        """(trait, required, provided) for every trait the coalition falls short of."""
-        provided = self._q[list(robots)].sum(axis=0) if robots else np.zeros(len(self.domain.traits))
-        return [(u, float(self._y[task, i]), float(provided[i]))
-                for i, u in enumerate(self.domain.traits) if provided[i] + EPS < self._y[task, i]]
 
     def irredundant_additions(
         self, task: int, base: Sequence[int], allowed: Sequence[int], size: int

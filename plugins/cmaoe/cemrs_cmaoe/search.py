@@ -42,7 +42,7 @@ from cemrs_cmaoe.coverage import Coverage
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import Property
 from cemrs_cmaoe.timelimit import Deadline, OutOfTime, bound
-from cemrs_core.plugin import Allocation, CemrsError, Domain, NoMotionPlan, Planner, Solution
+from cemrs_core.plugin import Allocation, CemrsError, Domain, NoMotionPlan, Planner, Solution, deficits
 
 Pair = tuple[int, int]  # (task index, robot index)
 
@@ -244,8 +244,8 @@ class _Search:
                             and (m, n) not in self.banned])
             team = bases[-1] + allowed[-1]
             if not self.cov.covers(m, team):
-                short = "; ".join(f"{u} {req:g} required, {got:g} available"
-                                  for u, req, got in self.cov.shortfall(m, team))
+                short = "; ".join(f"{x.trait} {x.required:g} required, {x.provided:g} available"
+                                  for x in deficits(d, m, team))
                 return self._none(f"no team P allows covers {d.tasks[m].name} ({short or 'no robot allowed'})")
         return self._levels(uncovered, bases, allowed)
 

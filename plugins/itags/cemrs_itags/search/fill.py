@@ -32,7 +32,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cemrs_core.plugin import EPS, time_left
+from cemrs_core.plugin import EPS, covers, time_left
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.batch import BatchScheduler
 from cemrs_itags.scheduling.listsched import Coverage, FastSchedule, Precedence, fast_schedule
@@ -155,18 +155,8 @@ class Filler:
         return self._filled[key]
 
     def covers(self, m: int, members: tuple[int, ...]) -> bool:
-        """The core's ``covers`` on plain floats (the same sums in the same order), without
-        numpy's cost on vectors this short."""
-        if not members:
-            return False
-        traits = self.coverage.traits
-        for u, need in enumerate(self.coverage.required[m]):
-            got = 0.0
-            for n in members:
-                got += traits[n][u]
-            if not got + EPS >= need:
-                return False
-        return True
+        """The core's coverage rule, on the plain-float rows of ``coverage``."""
+        return covers(self.coverage.traits, self.coverage.required[m], members)
 
     def alternatives(self, m: int) -> list[tuple[int, ...]]:
         able = self.coverage.able[m]
