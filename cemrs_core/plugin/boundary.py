@@ -23,8 +23,9 @@ if TYPE_CHECKING:  # the manager imports guard at start-up; the models load when
 
 
 @contextmanager
-def guard(kind: str, name: str) -> Iterator[None]:
-    """Re-raise anything but a CemrsError as ``PluginError("planner 'x' failed: ...")``."""
+def guard(kind: str, name: str, during: str = "") -> Iterator[None]:
+    """Re-raise anything but a CemrsError as ``PluginError("planner 'x' failed: ...")``
+    (``failed in complete:`` with ``during``: which of its calls failed)."""
     try:
         yield
     except CemrsError:
@@ -32,7 +33,8 @@ def guard(kind: str, name: str) -> Iterator[None]:
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # the plugin boundary: any failure becomes one clear line
-        raise PluginError(f"{kind} '{name}' failed: {type(exc).__name__}: {exc}") from exc
+        where = f" in {during}" if during else ""
+        raise PluginError(f"{kind} '{name}' failed{where}: {type(exc).__name__}: {exc}") from exc
 
 
 class CheckedPlanner:
@@ -43,7 +45,7 @@ class CheckedPlanner:
 
     def plan(self, domain: Domain) -> Solution:
         start = time.perf_counter()
-        with guard("planner", self.name):
+        with guard("planner", self.name, "plan"):
             solution = self.inner.plan(domain)
         solution = self._accept(solution, "plan", domain, ())
         solution.stats.setdefault("plan_seconds", time.perf_counter() - start)
@@ -52,7 +54,7 @@ class CheckedPlanner:
     def complete(
         self, domain: Domain, allocation: Allocation, orders: Sequence[tuple[str, str]] | None = None
     ) -> Solution:
-        with guard("planner", self.name):
+        with guard("planner", self.name, "complete"):
             solution = self.inner.complete(domain, allocation, orders)
         solution = self._accept(solution, "complete", domain, tuple(orders or ()))
         if self.check and solution.feasible and solution.alloc(domain) != allocation:

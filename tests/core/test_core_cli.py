@@ -115,7 +115,7 @@ def test_unknown_planner_option():
 def test_a_plugin_that_raises_is_one_line_and_debug_shows_the_traceback(plugin_site):
     env = plugin_site("cemrs-boom", {"cemrs_boom.py": RAISING_PLANNER}, {"boom": "cemrs_boom"})
     result = run_cli("--planner", "boom", "plan", "sar-1", env=env)
-    one_line_error(result, "planner 'boom' failed: KeyError: 'no such robot in my table'")
+    one_line_error(result, "planner 'boom' failed in plan: KeyError: 'no such robot in my table'")
     debug = run_cli("--planner", "boom", "plan", "sar-1", "--debug", env=env)
     assert debug.returncode == 2 and "Traceback" in debug.stderr and "cemrs_boom.py" in debug.stderr
 

@@ -66,7 +66,7 @@ def test_a_planner_failing_inside_an_explainer_is_named_as_the_planner(plugin_si
     for explainer in ("cemrs", "cmaoe"):
         line = _error(run_cli("--planner", "flaky", "--explainer", explainer, "explain", "sar-1",
                               "--foil", "dumptruck1 -> D1", env=env))
-        assert line == "cemrs: error: planner 'flaky' failed: RuntimeError: lost the roadmap", explainer
+        assert line == "cemrs: error: planner 'flaky' failed in complete: RuntimeError: lost the roadmap", explainer
 
 
 def test_a_planner_that_changes_the_foil_allocation_is_refused(plugin_site):
