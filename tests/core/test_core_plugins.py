@@ -106,7 +106,8 @@ def test_unknown_and_bad_options(plugins):
 
 def test_a_plugin_that_raises_becomes_one_named_error(plugins):
     plugins.register(RaisingPlugin(), "raising")
-    with pytest.raises(PluginError, match=r"^planner 'raising' failed in plan: ZeroDivisionError: division by zero") as info:
+    expected = r"^planner 'raising' failed in plan: ZeroDivisionError: division by zero"
+    with pytest.raises(PluginError, match=expected) as info:
         plan(load_scenario("sar-1"), plugins.planner("raising"), "raising")
     assert isinstance(info.value.__cause__, ZeroDivisionError)  # --debug shows this traceback
 

@@ -142,8 +142,8 @@ CTRL_C = """
 import os, signal, subprocess, sys, time
 from pathlib import Path
 csv = Path(sys.argv[1]) / "runs.csv"
-cmd = [sys.executable, "-c", "from cemrs_core.cli.main import main; main()", "study", "--study", "--operator", "expectant",
-       "--seeds", "10", "-o", sys.argv[1], "--workers", "2"]
+cmd = [sys.executable, "-c", "from cemrs_core.cli.main import main; main()",
+       "study", "--study", "--operator", "expectant", "--seeds", "10", "-o", sys.argv[1], "--workers", "2"]
 # its own process group, as a terminal's foreground job, with Ctrl-C not ignored
 p = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                      preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))

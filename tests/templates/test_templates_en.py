@@ -69,7 +69,8 @@ def test_a_syntax_error_names_pack_template_and_line(tmp_path) -> None:
 def test_an_error_in_an_included_part_names_that_part(tmp_path) -> None:
     (tmp_path / "cemrs_schedule.j2").write_text("{{ makespan.no_such_field }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
-    assert f"template pack 'en', template 'cemrs_schedule' ({tmp_path / 'cemrs_schedule.j2'} from --template-dir)" in line
+    here = tmp_path / "cemrs_schedule.j2"
+    assert f"template pack 'en', template 'cemrs_schedule' ({here} from --template-dir)" in line
 
 
 def test_a_missing_included_part_is_named(tmp_path) -> None:
