@@ -25,11 +25,15 @@ def _setup(ctx: click.Context, values: dict[str, Any]) -> tuple[Settings, Plugin
 
 
 def loaded_plugins(ctx: click.Context) -> Plugins:
-    """The plugins ``main`` loaded for this run (loaded now when a test calls a command)."""
+    """The run's plugins: the ``cemrs`` group's, loaded on first need (or loaded now, when
+    a test calls a command on its own)."""
     root = ctx.find_root()
     plugins = root.meta.get("cemrs.plugins")
     if not isinstance(plugins, Plugins):
-        plugins = root.meta["cemrs.plugins"] = Plugins.load()
+        load = getattr(root.command, "plugins", None)  # the group of cli.main
+        plugins = load(root) if callable(load) else None
+        if not isinstance(plugins, Plugins):
+            plugins = root.meta["cemrs.plugins"] = Plugins.load()
     return plugins
 
 

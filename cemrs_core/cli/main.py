@@ -1,7 +1,8 @@
 """The ``cemrs`` command: errors become one line on stderr and exit status 2.
 
-The built-in commands and every plugin's ``cemrs_subcommands`` are added to one click
-group at start-up; the plugins loaded then are the ones every command uses.
+The built-in commands and every plugin's ``cemrs_subcommands`` are one click group. The
+plugins are loaded once, when first needed: to list the commands, to find a plugin's
+command, or by a command that uses them (``cemrs scenarios`` needs none).
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ import logging
 import sys
 import traceback
 import warnings
+from collections.abc import Callable
 from typing import Any
 
 import click
@@ -33,14 +35,29 @@ class CemrsGroup(click.Group):
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.lazy: dict[str, tuple[SubcommandSpec, str]] = {}  # name -> (spec, owning plugin)
+        self.loader: Callable[[], Plugins] | None = None  # set by make_cli
+        self.loaded: Plugins | None = None
 
     def add_lazy(self, spec: SubcommandSpec, owner: str) -> None:
         self.lazy[spec.name] = (spec, owner)
 
+    def plugins(self, ctx: click.Context) -> Plugins | None:
+        """The plugins (loaded now, on first need) with their commands added to the group;
+        the run's commands find them in the root context."""
+        if self.loaded is None and self.loader is not None:
+            self.loaded = self.loader()
+            add_subcommands(self, self.loaded)
+        if self.loaded is not None:
+            ctx.find_root().meta["cemrs.plugins"] = self.loaded
+        return self.loaded
+
     def list_commands(self, ctx: click.Context) -> list[str]:
+        self.plugins(ctx)
         return sorted(set(self.commands) | set(self.lazy))
 
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in self.commands:  # a plugin's command, or none
+            self.plugins(ctx)
         if cmd_name not in self.commands and cmd_name in self.lazy:
             spec, owner = self.lazy[cmd_name]
             with guard("plugin", owner):
@@ -62,8 +79,9 @@ class CemrsGroup(click.Group):
                 formatter.write_dl(rows)
 
 
-def make_cli(plugins: Plugins) -> CemrsGroup:
-    """The ``cemrs`` group: the built-in commands and the installed plugins' commands."""
+def make_cli(plugins: Plugins | Callable[[], Plugins]) -> CemrsGroup:
+    """The ``cemrs`` group: the built-in commands and the installed plugins' commands
+    (``plugins``, or a function that loads them when first needed)."""
 
     @click.group(cls=CemrsGroup, context_settings={"help_option_names": ["-h", "--help"]})
     @global_options
@@ -78,12 +96,15 @@ def make_cli(plugins: Plugins) -> CemrsGroup:
 
           cemrs explain sar-1 --foil "firetruck1 -> D1"
         """
-        ctx.meta["cemrs.plugins"] = plugins
         absorb(ctx, values)
 
     for command in BUILTIN:
         cli.add_command(command)
-    add_subcommands(cli, plugins)
+    if isinstance(plugins, Plugins):
+        cli.loaded = plugins
+        add_subcommands(cli, plugins)
+    else:
+        cli.loader = plugins
     return cli
 
 
@@ -106,7 +127,7 @@ def main(argv: list[str] | None = None) -> None:
     warnings.filterwarnings("ignore", category=RuntimeWarning)
     settings = Settings()  # filled in as click parses: _report reads --debug from it
     try:
-        make_cli(Plugins.load()).main(args=argv, prog_name="cemrs", standalone_mode=False, obj=settings)
+        make_cli(Plugins.load).main(args=argv, prog_name="cemrs", standalone_mode=False, obj=settings)
     except click.exceptions.Abort:
         click.echo("cemrs: aborted", err=True)
         sys.exit(130)

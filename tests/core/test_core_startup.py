@@ -36,6 +36,11 @@ def test_listing_commands_import_nothing_heavy(args: tuple[str, ...]) -> None:
     assert loaded(*args) & set(HEAVY) == set()
 
 
+def test_scenarios_loads_no_plugin_and_help_loads_every_one() -> None:
+    assert {m for m in loaded("scenarios") if m.startswith("cemrs")} == {"cemrs_core"}
+    assert {"cemrs_itags", "cemrs_study", "cemrs_console"} <= loaded("--help")  # their commands are listed
+
+
 def test_options_and_planning_load_what_they_use() -> None:
     assert "pydantic" in loaded("plugins", "--options")  # the options models
     planning = loaded("plan", "sar-1")

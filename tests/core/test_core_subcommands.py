@@ -47,9 +47,11 @@ def test_import_itags_is_the_itags_plugins_command():
 def test_a_command_that_clashes_with_a_builtin_is_named(plugin_site):
     clash = HELLO.replace('SubcommandSpec(name="hello"', 'SubcommandSpec(name="plan"')
     env = plugin_site("cemrs-clash", {"cemrs_clash.py": clash}, {"clash": "cemrs_clash"})
-    result = run_cli("scenarios", env=env)
-    assert result.returncode == 2
-    assert result.stderr.strip() == "cemrs: error: plugin 'clash' adds command 'plan', which cemrs already has"
+    for args in (("plugins",), ("plan", "sar-1"), ("--help",)):  # every command that loads the plugins
+        result = run_cli(*args, env=env)
+        assert result.returncode == 2, args
+        assert result.stderr.strip() == "cemrs: error: plugin 'clash' adds command 'plan', which cemrs already has"
+    assert run_cli("scenarios", env=env).returncode == 0  # it needs no plugin, so none is loaded
 
 
 LAZY_HOOK = """
