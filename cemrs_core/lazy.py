@@ -31,6 +31,14 @@ def lazy_getattr(namespace: dict[str, Any], where: Mapping[str, str]) -> Callabl
     return __getattr__
 
 
+def _real(name: str) -> types.ModuleType:
+    """The real module ``name``, imported now if need be (in place of its stand-in, should
+    the stand-in's block still be running)."""
+    if isinstance(sys.modules.get(name), _Deferred):
+        del sys.modules[name]
+    return importlib.import_module(name)
+
+
 class _StandInType(type):
     """A stand-in class: ``isinstance``, ``issubclass`` and calls go to the real class."""
 
@@ -41,17 +49,18 @@ class _StandInType(type):
             obj, getattr(real, cls.__name__))
 
     def __subclasscheck__(cls, sub: type) -> bool:
-        return issubclass(sub, getattr(importlib.import_module(cls.__module__), cls.__name__))
+        return issubclass(sub, getattr(_real(cls.__module__), cls.__name__))
 
     def __call__(cls, *args: Any, **kwargs: Any) -> Any:
-        return getattr(importlib.import_module(cls.__module__), cls.__name__)(*args, **kwargs)
+        return getattr(_real(cls.__module__), cls.__name__)(*args, **kwargs)
 
 
 class _Deferred(types.ModuleType):
-    """A module that imports the real one on the first name asked of it."""
+    """A module that imports the real one on the first name asked of it (even while its
+    block runs: a name the stand-in was not given is simply the real module's)."""
 
     def __getattr__(self, name: str) -> Any:
-        return getattr(importlib.import_module(self.__name__), name)
+        return getattr(_real(self.__name__), name)
 
 
 @contextmanager

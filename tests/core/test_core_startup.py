@@ -79,6 +79,23 @@ def test_a_deferred_module_is_the_real_one_once_used() -> None:
                                        "real True True True", "attribute True"]
 
 
+EARLY = """
+import sys
+from cemrs_core.lazy import deferred_module
+with deferred_module("difflib", "SequenceMatcher"):
+    import difflib
+    early = difflib.Differ  # a name it was not given: the real module is imported at once
+    made = difflib.SequenceMatcher(None, "a", "b")
+    inside = type(sys.modules["difflib"]).__name__
+print(early.__module__, type(made).__module__, inside, sys.modules["difflib"] is not None)
+"""
+
+
+def test_a_deferred_module_used_inside_its_block_is_the_real_one_at_once() -> None:
+    out = subprocess.run([sys.executable, "-c", EARLY], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["difflib", "difflib", "module", "True"]
+
+
 def test_cp_sat_pandas_helpers_still_work_after_the_deferred_import() -> None:
     code = """
 from cemrs_itags.scheduling.cpsat import cp_model
