@@ -218,8 +218,8 @@ def _connect(scheduler: str | None, workers: int | None, runs: int) -> tuple[Any
                            silence_logs=logging.ERROR)
     client = Client(cluster)
     # The terminal sends Ctrl-C to every process of the group: this one stops the study and
-    # closes the cluster, and the workers (spawned ones reset what they inherit) ignore it
-    # rather than die mid-run printing their tracebacks.
+    # closes the cluster, and the workers ignore it rather than die mid-run printing their
+    # tracebacks (a spawned interpreter installs its own handler, whatever it inherited).
     client.register_plugin(IgnoreCtrlC(), name="cemrs-ignore-ctrl-c")
 
     def close() -> None:
