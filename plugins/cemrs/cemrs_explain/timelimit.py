@@ -10,11 +10,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from cemrs_core.plugin import Allocation, Deadline, Domain, OutOfTime, Planner, Solution
+from cemrs_explain.options import TIME_LIMIT
 
-__all__ = ["MAX_TIME_LIMIT", "TIME_LIMIT", "Deadline", "OutOfTime", "TimedPlanner"]
-
-TIME_LIMIT = 60.0  # s, the default of the explainer option ``time_limit``
-MAX_TIME_LIMIT = 86_400.0  # s, as the planners' time_limit
+__all__ = ["TIME_LIMIT", "Deadline", "OutOfTime", "TimedPlanner"]
 
 
 class TimedPlanner:
