@@ -51,13 +51,23 @@ class BatchScheduler:
         for k, plan in enumerate(plans):
             for m, c in enumerate(plan):
                 members[k, m, :len(c)] = c
-        best = self._rule(members, durations, np.zeros_like(durations), None)
+        # the rules' schedules side by side, one block of rows per rule: a third of the numpy
+        # calls of running them one after another, for the same float operations
         tails = self._tails(durations)
-        for found in (self._rule(members, durations, tails, None),
-                      *(() if priority is None else (self._rule(members, durations, tails, priority),))):
-            better = found[2] & (~best[2] | (found[0] < best[0]) | ((found[0] == best[0]) & (found[1] < best[1])))
-            best = tuple(np.where(better, f, b) for f, b in zip(found, best, strict=True))  # type: ignore[assignment]
-        return [(float(best[0][k]), float(best[1][k])) if best[2][k] else None for k in range(len(plans))]
+        blocks = [np.zeros_like(durations), tails, *(() if priority is None else (tails,))]
+        count = len(plans)
+        given = None
+        if priority is not None:
+            given = np.zeros((count * len(blocks), self.n_tasks))
+            given[-count:] = np.asarray(priority, dtype=float)
+        found = self._rule(np.tile(members, (len(blocks), 1, 1)), np.tile(durations, (len(blocks), 1)),
+                           np.concatenate(blocks), given, count * (len(blocks) - 1) if given is not None else None)
+        best = tuple(a[:count] for a in found)
+        for b in range(1, len(blocks)):
+            rule = tuple(a[b * count:(b + 1) * count] for a in found)
+            better = rule[2] & (~best[2] | (rule[0] < best[0]) | ((rule[0] == best[0]) & (rule[1] < best[1])))
+            best = tuple(np.where(better, f, o) for f, o in zip(rule, best, strict=True))
+        return [(float(best[0][k]), float(best[1][k])) if best[2][k] else None for k in range(count)]
 
     def _tails(self, durations: np.ndarray) -> np.ndarray:
         """``Precedence.tails`` per plan: a task's duration plus its longest chain after it."""
@@ -67,8 +77,9 @@ class BatchScheduler:
         return tail
 
     def _rule(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
-              priority: Sequence[float] | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(makespan, flow, valid) of one rule's list schedule of every plan."""
+              given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(makespan, flow, valid) of the list schedule of every row: the ready task of least
+        start minus ``tail``, or, from row ``first_given`` on, of least ``given`` priority."""
         k_count, m_count, slots = members.shape
         n_count = self.n_robots
         rows = np.arange(k_count)
@@ -86,7 +97,7 @@ class BatchScheduler:
         placed = np.zeros((k_count, m_count), dtype=bool)
         makespan, flow = np.zeros(k_count), np.zeros(k_count)
         valid = np.ones(k_count, dtype=bool)
-        order = None if priority is None else np.broadcast_to(np.asarray(priority, dtype=float), (k_count, m_count))
+        by_order = None if first_given is None else (rows >= first_given)[:, None]
         with np.errstate(invalid="ignore"):
             for _ in range(m_count):
                 start = ready_at
@@ -94,7 +105,7 @@ class BatchScheduler:
                     arrive = avail[cell[j]] + travel[base[j] + where[cell[j]] * m_count]
                     start = np.maximum(start, np.where(present[j], arrive, -np.inf))
                 ready = (indeg == 0) & ~placed
-                key = start - tail if order is None else order
+                key = start - tail if by_order is None else np.where(by_order, given, start - tail)
                 pick = np.where(ready, key, np.inf).argmin(axis=1)
                 s = start[rows, pick]
                 valid &= ready[rows, pick] & np.isfinite(s)
