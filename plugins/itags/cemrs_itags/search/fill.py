@@ -42,7 +42,7 @@ from cemrs_itags.tables import Tables
 
 PASSES = 3  # local-search passes over the tasks, at most
 BATCH = 12  # fewer plans than this are scheduled one by one
-EFFORT_ROBOTS = 10  # robots the effort counts, at most: beyond, schedules grow costlier, not more useful
+EFFORT_ROBOTS = 4  # robots the effort counts, at most: beyond, schedules grow costlier, not more useful
 Coalitions = tuple[tuple[int, ...], ...]
 Value = tuple[float, float]  # (makespan, sum of finishes) of a list schedule
 
@@ -158,12 +158,14 @@ class Filler:
         """The core's coverage rule, on the plain-float rows of ``coverage``."""
         return covers(self.coverage.traits, self.coverage.required[m], members)
 
-    def alternatives(self, m: int) -> list[tuple[int, ...]]:
+    def alternatives(self, m: int, largest: int = 2) -> list[tuple[int, ...]]:
+        """The minimal coalitions of task m (no member can leave) of at most ``largest`` robots."""
         able = self.coverage.able[m]
-        singles: list[tuple[int, ...]] = [(n,) for n in able if self.covers(m, (n,))]
-        pairs = [p for p in itertools.combinations(able, 2)
-                 if self.covers(m, p) and not any(self.covers(m, (n,)) for n in p)]
-        return [*singles, *pairs]
+        found: list[tuple[int, ...]] = []
+        for size in range(1, largest + 1):
+            found += [c for c in itertools.combinations(able, size) if self.covers(m, c)
+                      and not any(self.covers(m, c[:i] + c[i + 1:]) for i in range(size) if size > 1)]
+        return found
 
     def _improve(self, plan: Coalitions, budget: int) -> Coalitions:
         options = [self.alternatives(m) for m in range(self.t.n_tasks)]

@@ -1,32 +1,33 @@
-"""The improvement phase: a local and large-neighbourhood search over the searched allocation.
+"""The improvement phase: an iterated local search over the searched allocation.
 
 Plans are judged as the exact scheduler judges them. A candidate allocation gets its list
 schedules (``fast_schedule``: earliest start, critical path, and the orders of the best
-exact schedule so far), whose times are exact for the orders they choose; the incumbent
-is re-scheduled by CP-SAT (``scheduler.schedule``) at each local optimum, so its orders
-guide the next candidates. One round:
+schedule so far), whose times are exact for the orders they choose. List rules can start
+a task of several robots too early and keep its members waiting; the plans that matter
+(the incumbent at a local optimum, the near misses) therefore get their orders improved
+by ``descend_orders`` (moves timed by the forward pass, no solver), and the incumbent is
+re-scheduled by CP-SAT (``scheduler.schedule``) once per local optimum; the orders found
+guide the next candidates. A small problem (at most ``FREE`` tasks) is first handed to
+CP-SAT whole (``repair`` with every coalition and order free): a shorter plan, or the proof
+that none exists and the phase stops. Then, one round:
 
-1. **descent**: only tasks on the critical chain can shorten the plan, so the moves give a
-   critical task another minimal coalition or swap one of its members, move another task
-   off a robot of the chain, or drop a member a task can do without; tried in a seeded
-   random order (in chunks scheduled side by side), the first that shortens the plan (then
-   its sum of finish times) is taken;
-2. at a local optimum, the ``FINALISTS`` near misses are re-timed by CP-SAT (a move whose
-   orders the list rules miss);
-3. **large neighbourhoods** (``repair``): the coalitions of ``FREE`` tasks (those of a few
-   robots, one on the chain, or those starting in one stretch of time) and every robot's
-   order are left to CP-SAT, up to ``REPAIRS`` times. When one frees every task (small
-   problems) and finds nothing shorter, the plan is optimal and the phase stops;
-4. else a kick: ``KICK`` tasks near the chain get random coalitions, and the descent goes on
-   from there; the best plan ever seen is kept.
+1. **descent** over the neighbours of ``moves.Moves`` (the critical chain's coalitions,
+   swaps, trades between tasks and between robots), tried in a seeded random order (in
+   chunks scheduled side by side); the first that shortens the plan (then its sum of
+   finish times) is taken;
+2. at a local optimum, better orders of the plan itself, then of the ``FINALISTS`` near
+   misses of the descent (within ``FINALIST_SLACK`` of it by list schedule);
+3. else a kick: ``KICK`` tasks near the chain get random coalitions, and the descent goes
+   on from there; the best plan ever seen is kept.
 
 The phase is skipped when the default plan's CP-SAT model proved the optimum and the plan
 has it. The budget is work, not time, so the same input gives the same plan on any machine
-and under any load: an evaluation costs ``EVAL_SECONDS_PER_TASK`` per task, a re-scheduling
-``POLISH_EVALS`` evaluations plus its deterministic seconds, a repair
-``REPAIR_SECONDS_PER_ARC`` per arc of its model plus ``REPAIR_CLOCK`` per deterministic
-second (all measured on the 2-core development machine); ``improve_seconds`` is spent in
-those units.
+and under any load: an evaluation costs ``EVAL_SECONDS_PER_TASK`` per task, an order
+descent ``LISTED_EVALS`` evaluations plus ``PASS_EVALS`` per forward pass, a
+re-scheduling ``POLISH_EVALS`` evaluations plus its deterministic seconds, the whole-problem
+repair ``REPAIR_SECONDS_PER_ARC`` per arc of its model plus ``REPAIR_CLOCK`` per
+deterministic second (all measured on the 2-core development machine); ``improve_seconds``
+is spent in those units.
 """
 
 from __future__ import annotations
@@ -34,31 +35,34 @@ from __future__ import annotations
 import heapq
 import math
 import random
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.listsched import FastSchedule, fast_schedule
+from cemrs_itags.scheduling.orders import descend_orders
 from cemrs_itags.scheduling.scheduler import schedule
-from cemrs_itags.scheduling.timing import Schedule, forward_pass
+from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.search.fill import BATCH, Coalitions, Filler, out_of_time
+from cemrs_itags.search.moves import Moves
 from cemrs_itags.search.repair import repair
 from cemrs_itags.tables import Tables
 
 EVAL_SECONDS_PER_TASK = 40e-6  # one list-schedule evaluation per task, on the development machine
 KICK = 3  # tasks given random coalitions when no move improves the plan
 POLISH_SECONDS = 0.2  # CP-SAT deterministic seconds per re-scheduling of the incumbent
-FREE = 10  # tasks whose coalitions one large-neighbourhood move hands to CP-SAT
-ROBOTS = 4  # robots whose tasks are candidates for one such move
-REPAIRS = 8  # such moves tried at a local optimum before a kick
-REPAIR_SECONDS = 0.1  # CP-SAT deterministic seconds per move
+FREE = 10  # most tasks of a problem whose every coalition and order CP-SAT is given at once
+REPAIR_SECONDS = 0.1  # CP-SAT deterministic seconds for it
 REPAIR_SECONDS_PER_ARC = 300e-6  # building and presolving its model, per arc (development machine)
 REPAIR_CLOCK = 6.0  # seconds per CP-SAT deterministic second there
-FINALISTS = 4  # near misses of a descent re-timed by CP-SAT before a kick
-FINALIST_SLACK = 0.03  # how much longer than the incumbent (by list schedule) a near miss may be
-POLISH_EVALS = 150  # what building and presolving that model costs, in evaluations
+FINALISTS = 16  # near misses of a descent given better orders before a kick
+FINALIST_SLACK = 0.08  # how much longer than the incumbent (by list schedule) a near miss may be
+ORDER_PASSES = 400  # forward passes one order descent may spend
+LISTED_EVALS = 3  # one scalar list schedule with its routes, in evaluations
+PASS_EVALS = 0.15  # what one forward pass costs, in evaluations
+POLISH_EVALS = 30  # what building and presolving that model costs, in evaluations
 
 Value = tuple[float, float]  # (makespan, sum of finishes)
 
@@ -85,14 +89,15 @@ class Improver:
         self.opts = options
         self.seed = seed
         self.rng = random.Random(seed)
-        self.options = [filler.alternatives(m) for m in range(tables.n_tasks)]
+        self.moves = Moves(tables, filler)
         self.evaluations = 0
         self.polishes = 0
         self.repairs = 0
-        self.proven = False  # a repair freeing every task found nothing shorter: stop
+        self.proven = False  # CP-SAT, given every task, found nothing shorter: stop
         self.spent = 0.0  # work units used
         self._memo: dict[Coalitions, Value | None] = {}
         self._priority: list[float] | None = None
+        self._orders: dict[Coalitions, Schedule | None] = {}
         self._near: list[Coalitions] = []  # the last descent's best candidates that were not better
 
     def run(self, coalitions: Coalitions, seconds: float) -> Improvement:
@@ -105,7 +110,7 @@ class Improver:
         if value is None or best_v is None or (optimum is not None and before <= optimum + 1e-6):
             return Improvement(coalitions, best_s, self.evaluations, self.polishes, before, before)
         if self.t.n_tasks <= FREE and best_s is not None:  # small: CP-SAT can take every task at once
-            step, exact = self._lns(current, best_s, budget)
+            step, exact = self._solve_all(current, best_s)
             if step is not None:
                 self._adopt(exact)
                 best_c, best_s, known = step[0], exact, exact
@@ -113,6 +118,8 @@ class Improver:
                 current = best_c
         while self.spent < budget and not self.proven and not out_of_time():
             step = self._descend(current, value, budget)
+            if step is None and self.spent < budget:
+                step = self._reordered(current, value)  # better orders of its own open moves
             if step is None and self.spent < budget and value <= best_v and known is None:
                 # a local optimum as good as the best: do exact orders open moves?
                 known = self._polish(current, known)
@@ -121,17 +128,9 @@ class Improver:
                     value = again
                     step = (current, again)
             if step is None and self.spent < budget and value <= best_v and known is not None:
-                step, timed = self._finalist(known.makespan)  # near misses, ordered by CP-SAT
+                step, timed = self._finalist(known.makespan)  # near misses, better ordered
                 if step is not None:
                     known = timed
-            if step is None and self.spent < budget and value <= best_v and known is not None:
-                step, exact = self._lns(current, known, budget)
-                if step is not None:
-                    known = exact
-                    self._adopt(exact)
-                    step = (step[0], self._value(step[0]) or step[1])
-            if step is None and self.proven:
-                break
             if step is None:
                 current, value = self._kick(best_c)
                 known = None
@@ -180,7 +179,7 @@ class Improver:
         """The first of the last descent's ``FINALISTS`` best candidates whose exact schedule
         is shorter than ``makespan``: a move the list schedules' orders hide."""
         for plan in self._near:
-            exact = self._polish(plan, None, adopt=False)
+            exact = self._ordered(plan)
             if exact is not None and exact.makespan < makespan - 1e-9:
                 self._adopt(exact)
                 value = self._value(plan)
@@ -188,47 +187,49 @@ class Improver:
                     return (plan, value), exact
         return None, None
 
-    def _lns(self, plan: Coalitions, known: Schedule, budget: float
-             ) -> tuple[tuple[Coalitions, Value] | None, Schedule]:
-        """Up to ``REPAIRS`` neighbourhoods of ``FREE`` tasks (the critical chain's first,
-        then tasks sharing their robots) re-allocated by CP-SAT with every order free."""
-        found = self._schedule(plan)
-        chain = self._critical(plan, found)[0] if found is not None else []
-        for _ in range(REPAIRS):
-            if self.spent >= budget:
-                break
-            if self.rng.random() < 0.5:  # the tasks of a robot of the chain and of others
-                lead = self.rng.choice(sorted({n for m in chain for n in plan[m]}) or [0])
-                others = self.rng.sample([n for n in range(self.t.n_robots) if n != lead],
-                                         min(ROBOTS - 1, self.t.n_robots - 1))
-                mine = [m for m in range(self.t.n_tasks) if {lead, *others} & set(plan[m])]
-                self.rng.shuffle(mine)
-                free = set(mine[:FREE])
-            else:  # the tasks that start in one stretch of time
-                by_start = sorted(range(self.t.n_tasks), key=lambda m: (known.start[m], m))
-                first = self.rng.randrange(max(1, self.t.n_tasks - FREE + 1))
-                free = set(by_start[first:first + FREE])
-            fixed = repair(self.t, self.opts, plan, known, sorted(free), REPAIR_SECONDS, self.seed)
-            self.repairs += 1
-            self.spent += budget_units(fixed.arcs * REPAIR_SECONDS_PER_ARC
-                                       + fixed.deterministic_time * REPAIR_CLOCK, self.t.n_tasks)
-            if fixed.schedule is not None:
-                return (fixed.coalitions, (fixed.schedule.makespan, sum(fixed.schedule.finish))), fixed.schedule
-            if fixed.proven:  # every task was free: no plan is shorter (to the model's resolution)
-                self.proven = True
-                break
+    def _solve_all(self, plan: Coalitions, known: Schedule) -> tuple[tuple[Coalitions, Value] | None, Schedule]:
+        """Every task's coalition and every robot's order left to CP-SAT at once (a small
+        problem): a shorter plan, or the proof that none exists."""
+        fixed = repair(self.t, self.opts, plan, known, range(self.t.n_tasks), REPAIR_SECONDS, self.seed)
+        self.repairs += 1
+        self.spent += budget_units(fixed.arcs * REPAIR_SECONDS_PER_ARC
+                                   + fixed.deterministic_time * REPAIR_CLOCK, self.t.n_tasks)
+        if fixed.schedule is not None:
+            return (fixed.coalitions, (fixed.schedule.makespan, sum(fixed.schedule.finish))), fixed.schedule
+        self.proven = fixed.proven  # no plan is shorter (to the model's resolution)
         return None, known
+
+    def _ordered(self, plan: Coalitions) -> Schedule | None:
+        """``plan``'s list schedule with its orders improved by ``descend_orders``."""
+        if plan in self._orders:
+            return self._orders[plan]
+        listed = self._schedule(plan)
+        self.spent += LISTED_EVALS - 1
+        found = None if listed is None else descend_orders(self.t, plan, listed.routes, self.t.precedence,
+                                                           ORDER_PASSES)
+        if found is not None:
+            self.spent += found.passes * PASS_EVALS
+        self._orders[plan] = None if found is None else found.schedule
+        return self._orders[plan]
+
+    def _reordered(self, plan: Coalitions, value: Value) -> tuple[Coalitions, Value] | None:
+        """``plan`` again, when better orders than its list schedule's shorten it."""
+        found = self._ordered(plan)
+        if found is None or (found.makespan, sum(found.finish)) >= value:
+            return None
+        self._adopt(found)
+        again = self._value(plan)
+        return None if again is None or again >= value else (plan, again)
 
     def _adopt(self, found: Schedule) -> None:
         if found.start != self._priority:
             self._priority = list(found.start)
             self._memo.clear()
 
-    def _polish(self, plan: Coalitions, known: Schedule | None, adopt: bool = True) -> Schedule | None:
-        """The exact schedule of ``plan`` (CP-SAT, hinted with its best list schedule); its
-        starts become the order the list schedules follow (with ``adopt``)."""
-        listed = self._schedule(plan)
-        hint = None if listed is None else forward_pass(self.t, plan, listed.routes, self.t.precedence)
+    def _polish(self, plan: Coalitions, known: Schedule | None) -> Schedule | None:
+        """The exact schedule of ``plan`` (CP-SAT, hinted with its list schedule's orders as
+        ``descend_orders`` leaves them); its starts become the order the list schedules follow."""
+        hint = self._ordered(plan)
         options = self.opts.model_copy(update={"scheduler_time_limit": POLISH_SECONDS})
         exact = schedule(self.t, plan, self.t.precedence, options, self.seed, hint=hint)
         self.polishes += 1
@@ -236,7 +237,7 @@ class Improver:
         found = exact.schedule
         if known is not None and (found is None or known.makespan <= found.makespan):
             found = known
-        if found is not None and adopt:
+        if found is not None:
             self._adopt(found)
         return found
 
@@ -248,7 +249,7 @@ class Improver:
         found = self._schedule(plan)
         if found is None:
             return None
-        moves = list(dict.fromkeys(self._moves(plan, found)))
+        moves = list(dict.fromkeys(self.moves.neighbours(plan, found)))
         self.rng.shuffle(moves)
         near: list[tuple[Value, Coalitions]] = []
         done, chunk = 0, BATCH
@@ -270,72 +271,16 @@ class Improver:
         self._near = [plan for _, plan in heapq.nsmallest(FINALISTS, near)]
         return None
 
-    def _moves(self, plan: Coalitions, found: FastSchedule) -> Iterator[Coalitions]:
-        chain, robots = self._critical(plan, found)
-        for m in chain:
-            yield from self._recoalitions(plan, m)
-        for n in sorted(robots):
-            for k in found.routes[n]:
-                if k not in chain:
-                    yield from (c for c in self._recoalitions(plan, k) if n not in c[k])
-        for m in range(self.t.n_tasks):  # members a task can do without
-            for n in plan[m]:
-                rest = tuple(x for x in plan[m] if x != n)
-                if rest and self.filler.covers(m, rest):
-                    yield plan[:m] + (rest,) + plan[m + 1:]
-
-    def _recoalitions(self, plan: Coalitions, m: int) -> Iterator[Coalitions]:
-        """``plan`` with task m given another minimal coalition or one member swapped."""
-        for alt in self.options[m]:
-            if alt != plan[m]:
-                yield plan[:m] + (alt,) + plan[m + 1:]
-        for n in plan[m]:
-            for other in self.filler.coverage.able[m]:
-                if other in plan[m]:
-                    continue
-                swapped = tuple(sorted([*(x for x in plan[m] if x != n), other]))
-                if self.filler.covers(m, swapped):
-                    yield plan[:m] + (swapped,) + plan[m + 1:]
-
-    def _critical(self, plan: Coalitions, found: FastSchedule) -> tuple[list[int], set[int]]:
-        """The tasks of the chain that ends last, and the robots that link them."""
-        timed = forward_pass(self.t, plan, found.routes, self.t.precedence)
-        if timed is None:
-            return [], set()
-        prev = {(n, b): a for n, r in enumerate(found.routes) for a, b in zip(r, r[1:], strict=False)}
-        preds: dict[int, list[int]] = {m: [] for m in range(self.t.n_tasks)}
-        for a, b in self.t.precedence:
-            preds[b].append(a)
-        m = max(range(self.t.n_tasks), key=lambda k: (timed.finish[k], -k))
-        chain, robots = [m], set(plan[m])
-        while True:
-            s = timed.start[m]
-            nxt: int | None = None
-            for p in preds[m]:
-                if math.isclose(timed.finish[p], s, rel_tol=1e-12, abs_tol=1e-9):
-                    nxt = p
-            for n in plan[m]:
-                before = prev.get((n, m))
-                if before is not None and math.isclose(timed.finish[before] + self.t.move_time[n][before][m], s,
-                                                       rel_tol=1e-12, abs_tol=1e-9):
-                    nxt = before
-                    robots.add(n)
-            if nxt is None or nxt in chain:
-                return chain, robots
-            chain.append(nxt)
-            robots |= set(plan[nxt])
-            m = nxt
-
     def _kick(self, plan: Coalitions) -> tuple[Coalitions, Value | None]:
         """``plan`` with ``KICK`` tasks (the critical ones first) given random coalitions."""
         found = self._schedule(plan)
-        chain = self._critical(plan, found)[0] if found is not None else []
+        chain = self.moves.critical(plan, found)[0] if found is not None else []
         rest = [m for m in range(self.t.n_tasks) if m not in chain]
         self.rng.shuffle(rest)
         picked = (chain + rest)[:max(KICK, 1)] if len(chain) <= KICK else self.rng.sample(chain, KICK)
         out = plan
         for m in picked:
-            choices = [c for c in self._recoalitions(out, m)]
+            choices = [c for c in self.moves.recoalitions(out, m)]
             if choices:
                 out = self.rng.choice(choices)
         return out, self._value(out)

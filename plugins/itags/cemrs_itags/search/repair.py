@@ -8,6 +8,10 @@ and every robot's order is free: the model of ``cpmodel`` with a Boolean per fre
 and able robot, coverage for those tasks (as in ``reference``), the incumbent as the
 hint and its makespan as the horizon. The solver's orders are timed exactly by the
 forward pass; the move counts only when that exact makespan is shorter.
+
+The improvement phase frees every task of a small problem. On larger ones, neighbourhoods
+of ten tasks took about 0.12 s each at 10x20 and rarely shortened the plan: the same
+time spent on descents and order descents gives shorter plans (issue 13's measurements).
 """
 
 from __future__ import annotations
