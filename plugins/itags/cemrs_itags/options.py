@@ -39,7 +39,7 @@ class ItagsOptions(BaseModel):
         60.0, gt=0, description="wall-clock seconds of the whole call, the map's shortest paths and the search included"
     )
     improve_seconds: float = Field(
-        1.5,
+        1.2,
         ge=0,
         description=(
             "work spent improving the searched allocation by local search, in seconds of the "
@@ -52,7 +52,7 @@ class ItagsOptions(BaseModel):
         5,
         ge=0,
         description=(
-            "list schedules per task and robot (at most 10 robots counted) spent improving "
+            "list schedules per task and robot (at most 4 robots counted) spent improving "
             "the default plan that completes partial allocations for NSQ"
         ),
     )

@@ -42,7 +42,7 @@ from cemrs_itags.tables import Tables
 
 PASSES = 3  # local-search passes over the tasks, at most
 BATCH = 12  # fewer plans than this are scheduled one by one
-EFFORT_ROBOTS = 4  # robots the effort counts, at most: beyond, schedules grow costlier, not more useful
+EFFORT_ROBOTS = 4  # robots the effort counts, at most: beyond, the improvement phase uses the time better
 Coalitions = tuple[tuple[int, ...], ...]
 Value = tuple[float, float]  # (makespan, sum of finishes) of a list schedule
 

@@ -52,6 +52,7 @@ from cemrs_itags.tables import Tables
 
 EVAL_SECONDS_PER_TASK = 40e-6  # one list-schedule evaluation per task, on the development machine
 KICK = 3  # tasks given random coalitions when no move improves the plan
+KICK_TRIES = 8  # such random plans drawn; the shortest is the kick
 POLISH_SECONDS = 0.2  # CP-SAT deterministic seconds per re-scheduling of the incumbent
 FREE = 10  # most tasks of a problem whose every coalition and order CP-SAT is given at once
 REPAIR_SECONDS = 0.1  # CP-SAT deterministic seconds for it
@@ -272,15 +273,27 @@ class Improver:
         return None
 
     def _kick(self, plan: Coalitions) -> tuple[Coalitions, Value | None]:
-        """``plan`` with ``KICK`` tasks (the critical ones first) given random coalitions."""
+        """The shortest of ``KICK_TRIES`` copies of ``plan`` with ``KICK`` tasks (the critical
+        ones first) given random coalitions: a jump out of the local optimum, but not so far
+        that the descent spends its budget coming back."""
         found = self._schedule(plan)
         chain = self.moves.critical(plan, found)[0] if found is not None else []
-        rest = [m for m in range(self.t.n_tasks) if m not in chain]
-        self.rng.shuffle(rest)
-        picked = (chain + rest)[:max(KICK, 1)] if len(chain) <= KICK else self.rng.sample(chain, KICK)
-        out = plan
-        for m in picked:
-            choices = [c for c in self.moves.recoalitions(out, m)]
-            if choices:
-                out = self.rng.choice(choices)
-        return out, self._value(out)
+        tries: list[Coalitions] = []
+        for _ in range(KICK_TRIES):
+            rest = [m for m in range(self.t.n_tasks) if m not in chain]
+            self.rng.shuffle(rest)
+            picked = (chain + rest)[:max(KICK, 1)] if len(chain) <= KICK else self.rng.sample(chain, KICK)
+            out = plan
+            for m in picked:
+                choices = [c for c in self.moves.recoalitions(out, m)]
+                if choices:
+                    out = self.rng.choice(choices)
+            tries.append(out)
+        fresh = sum(p not in self._memo for p in dict.fromkeys(tries))
+        self.evaluations += fresh
+        self.spent += fresh
+        scored = [(v, i) for i, v in enumerate(self._values(tries)) if v is not None]
+        if not scored:
+            return tries[0], None
+        value, i = min(scored)
+        return tries[i], value
