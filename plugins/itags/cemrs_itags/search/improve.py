@@ -17,8 +17,9 @@ that none exists and the phase stops. Then, one round:
    finish times) is taken;
 2. at a local optimum, better orders of the plan itself, then of the ``FINALISTS`` near
    misses of the descent (within ``FINALIST_SLACK`` of it by list schedule);
-3. else a kick: ``KICK`` tasks near the chain get random coalitions, and the descent goes
-   on from there; the best plan ever seen is kept.
+3. else a kick: ``KICK`` tasks near the chain get random coalitions (the shortest of
+   ``KICK_TRIES`` draws), and the descent goes on from there; the best plan ever seen is
+   kept, and the phase ends early after ``STALE_KICKS`` kicks in a row found nothing better.
 
 The phase is skipped when the default plan's CP-SAT model proved the optimum and the plan
 has it. The budget is work, not time, so the same input gives the same plan on any machine
@@ -53,6 +54,7 @@ from cemrs_itags.tables import Tables
 EVAL_SECONDS_PER_TASK = 40e-6  # one list-schedule evaluation per task, on the development machine
 KICK = 3  # tasks given random coalitions when no move improves the plan
 KICK_TRIES = 8  # such random plans drawn; the shortest is the kick
+STALE_KICKS = 3  # kicks in a row that find nothing better before the phase stops (no 10x20 run had time for more)
 POLISH_SECONDS = 0.2  # CP-SAT deterministic seconds per re-scheduling of the incumbent
 FREE = 10  # most tasks of a problem whose every coalition and order CP-SAT is given at once
 REPAIR_SECONDS = 0.1  # CP-SAT deterministic seconds for it
@@ -117,6 +119,7 @@ class Improver:
                 best_c, best_s, known = step[0], exact, exact
                 best_v = value = self._value(best_c) or step[1]
                 current = best_c
+        stale = 0  # kicks since the best plan last improved
         while self.spent < budget and not self.proven and not out_of_time():
             step = self._descend(current, value, budget)
             if step is None and self.spent < budget:
@@ -133,6 +136,9 @@ class Improver:
                 if step is not None:
                     known = timed
             if step is None:
+                stale += 1
+                if stale > STALE_KICKS:
+                    break
                 current, value = self._kick(best_c)
                 known = None
                 if value is None:
@@ -143,6 +149,7 @@ class Improver:
             current, value = step
             if value < best_v:
                 best_c, best_v, best_s = current, value, known
+                stale = 0
         if best_s is None:
             best_s = self._polish(best_c, None)
         after = best_s.makespan if best_s is not None else math.inf
