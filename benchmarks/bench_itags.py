@@ -8,7 +8,8 @@ model over all allocations (``cemrs_itags.scheduling.reference``) on the same pa
 when proven optimal; ``gap`` is ITAGS's makespan over it. Targets (2-core machine):
 4x7 planned in <= 0.3 s, 10x20 in <= 10 s, makespan within 5% of the optimum on 4x7.
 Last, 30 more generated 4x7 problems (seeds 100-129), summarised only. Each problem is
-planned twice: plain ITAGS (``goal_nodes=0``) and with the default ``goal_nodes=50``.
+planned twice: plain ITAGS as the paper had it (``goal_nodes=0 improve_seconds=0``) and
+with the defaults (search past the first goal, then the improvement phase).
 Row ``sar-1-walled``: sar-1 with task B1 walled in by a closed ring of thin walls and a
 drone added (only the drone can do B1; the ground robots' queries to B1 must be decided
 unreachable at once, not by OMPL time-outs).
@@ -34,7 +35,7 @@ from cemrs_itags.tables import build_tables
 REFERENCE_SECONDS = {"4x7": 20.0, "5x7w": 20.0, "6x12": 40.0}  # CP-SAT deterministic seconds; none for 10x20
 
 
-REFINE = ItagsOptions()  # the default: goal_nodes=50 more nodes after the first goal
+REFINE = ItagsOptions()  # the defaults: goal_nodes=50 more nodes after the first goal, then the improvement phase
 
 
 @dataclass
@@ -73,7 +74,7 @@ def walled_sar1() -> Domain:
 
 def run(name: str, d: Domain, size: str) -> Row:
     clear_cache()
-    options = ItagsOptions(goal_nodes=0)  # plain ITAGS: the first goal popped
+    options = ItagsOptions(goal_nodes=0, improve_seconds=0)  # the paper's ITAGS: the first goal popped, as it is
     s = ItagsPlanner(options, seed=0).plan(d)
     assert s.feasible and s.makespan is not None, f"{name}: {s.causes}"
     clear_cache()
@@ -96,7 +97,7 @@ def main() -> None:
     for robots, tasks, seeds in ((4, 7, range(8)), (6, 12, range(4)), (10, 20, range(3))):
         cases += [(f"gen-{robots}x{tasks}-s{s}", sar_problem(robots, tasks, s), f"{robots}x{tasks}")
                   for s in seeds]
-    print(f"{'':<31}{'plain ITAGS (goal_nodes=0)':^35}{'goal_nodes=50 (default)':^27}")
+    print(f"{'':<31}{'plain ITAGS (paper)':^35}{'defaults':^27}")
     print(f"{'problem':<18}{'size':>6}{'paths':>7}{'plan s':>9}{'nodes':>7}"
           f"{'makespan':>11}{'gap':>8}{'plan s':>9}{'makespan':>11}{'gap':>8}{'optimum':>11}")
     rows = []

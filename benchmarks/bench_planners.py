@@ -18,7 +18,7 @@ planner, then one line per size shows how itags' plan time and makespan grow. Ta
 (2-core machine): 10x20 in <= 2 s with a median gap <= 1 % and a worst <= 3 %, 4x7 in
 <= 0.1 s, 20x40 in <= 10 s.
 
-    python benchmarks/bench_planners.py            # every size (about 15 minutes)
+    python benchmarks/bench_planners.py            # every size (about 8 minutes)
     python benchmarks/bench_planners.py --quick    # two seeds per size, no 30 s runs
 """
 
