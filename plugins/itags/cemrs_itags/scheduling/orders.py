@@ -53,8 +53,8 @@ def descend_orders(
                 break
             spent += 1
             found = forward_pass(tables, coalitions, moved, precedence)
-            if found is not None and _value(found) < value:
-                best, value, improved = found, _value(found), True
+            if found is not None and (got := _value(found)) < value:
+                best, value, improved = found, got, True
                 current[:] = moved  # in place: the moves go on from here
     return Ordered(best, spent)
 

@@ -164,7 +164,7 @@ class Filler:
         found: list[tuple[int, ...]] = []
         for size in range(1, largest + 1):
             found += [c for c in itertools.combinations(able, size) if self.covers(m, c)
-                      and not any(self.covers(m, c[:i] + c[i + 1:]) for i in range(size) if size > 1)]
+                      and not any(self.covers(m, c[:i] + c[i + 1:]) for i in range(size))]
         return found
 
     def _improve(self, plan: Coalitions, budget: int) -> Coalitions:

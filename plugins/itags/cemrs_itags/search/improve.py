@@ -95,7 +95,6 @@ class Improver:
         self.moves = Moves(tables, filler)
         self.evaluations = 0
         self.polishes = 0
-        self.repairs = 0
         self.proven = False  # CP-SAT, given every task, found nothing shorter: stop
         self.spent = 0.0  # work units used
         self._memo: dict[Coalitions, Value | None] = {}
@@ -160,21 +159,22 @@ class Improver:
         """The list schedule of ``plan`` with its routes (one evaluation)."""
         self.evaluations += 1
         self.spent += 1.0
-        durations = [self.filler.duration(m, c) for m, c in enumerate(plan)]
-        return fast_schedule(self.t, plan, durations, self.filler.prec, priority=self._priority)
+        return fast_schedule(self.t, plan, self._durations(plan), self.filler.prec, priority=self._priority)
+
+    def _durations(self, plan: Coalitions) -> list[float]:
+        return [self.filler.duration(m, c) for m, c in enumerate(plan)]
 
     def _values(self, plans: Sequence[Coalitions]) -> list[Value | None]:
         """The values of ``plans`` (not counted: the callers count what they use)."""
         missing = list(dict.fromkeys(p for p in plans if p not in self._memo))
         if len(missing) >= BATCH:
-            durations = np.array([[self.filler.duration(m, c) for m, c in enumerate(p)] for p in missing])
+            durations = np.array([self._durations(p) for p in missing])
             for plan, value in zip(missing, self.filler.batch.values(missing, durations, self._priority),
                                    strict=True):
                 self._memo[plan] = value
         else:
             for plan in missing:
-                found = fast_schedule(self.t, plan, [self.filler.duration(m, c) for m, c in enumerate(plan)],
-                                      self.filler.prec, priority=self._priority)
+                found = fast_schedule(self.t, plan, self._durations(plan), self.filler.prec, priority=self._priority)
                 self._memo[plan] = None if found is None else (found.makespan, found.flow)
         return [self._memo[p] for p in plans]
 
@@ -183,9 +183,16 @@ class Improver:
         self.spent += 1.0
         return self._values([plan])[0]
 
+    def _counted(self, plans: Sequence[Coalitions]) -> list[Value | None]:
+        """The values of ``plans``, each one not scheduled before counted as work."""
+        fresh = sum(p not in self._memo for p in dict.fromkeys(plans))
+        self.evaluations += fresh  # the work done, not the plans asked: the same on every run
+        self.spent += fresh
+        return self._values(plans)
+
     def _finalist(self, makespan: float) -> tuple[tuple[Coalitions, Value] | None, Schedule | None]:
-        """The first of the last descent's ``FINALISTS`` best candidates whose exact schedule
-        is shorter than ``makespan``: a move the list schedules' orders hide."""
+        """The first of the last descent's ``FINALISTS`` best candidates whose schedule, with
+        its orders improved, is shorter than ``makespan``: a move the list rules' orders hide."""
         for plan in self._near:
             exact = self._ordered(plan)
             if exact is not None and exact.makespan < makespan - 1e-9:
@@ -199,7 +206,6 @@ class Improver:
         """Every task's coalition and every robot's order left to CP-SAT at once (a small
         problem): a shorter plan, or the proof that none exists."""
         fixed = repair(self.t, self.opts, plan, known, range(self.t.n_tasks), REPAIR_SECONDS, self.seed)
-        self.repairs += 1
         self.spent += budget_units(fixed.arcs * REPAIR_SECONDS_PER_ARC
                                    + fixed.deterministic_time * REPAIR_CLOCK, self.t.n_tasks)
         if fixed.schedule is not None:
@@ -265,10 +271,7 @@ class Improver:
             allowed = moves[done:done + min(chunk, max(0, math.ceil(budget - self.spent)))]
             if not allowed:
                 return None
-            fresh = sum(p not in self._memo for p in dict.fromkeys(allowed))
-            self.evaluations += fresh  # the work done, chunk by chunk: the same on every run
-            self.spent += fresh
-            scored = self._values(allowed)
+            scored = self._counted(allowed)
             for i, got in enumerate(scored):
                 if got is not None and got < value:
                     return allowed[i], got
@@ -292,14 +295,11 @@ class Improver:
             picked = (chain + rest)[:max(KICK, 1)] if len(chain) <= KICK else self.rng.sample(chain, KICK)
             out = plan
             for m in picked:
-                choices = [c for c in self.moves.recoalitions(out, m)]
+                choices = list(self.moves.recoalitions(out, m))
                 if choices:
                     out = self.rng.choice(choices)
             tries.append(out)
-        fresh = sum(p not in self._memo for p in dict.fromkeys(tries))
-        self.evaluations += fresh
-        self.spent += fresh
-        scored = [(v, i) for i, v in enumerate(self._values(tries)) if v is not None]
+        scored = [(v, i) for i, v in enumerate(self._counted(tries)) if v is not None]
         if not scored:
             return tries[0], None
         value, i = min(scored)
