@@ -9,7 +9,7 @@ from cemrs_core.testing import check_solution
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule, list_schedule
-from cemrs_itags.scheduling.orders import descend_orders
+from cemrs_itags.scheduling.orders import Timer, descend_orders
 from cemrs_itags.scheduling.scheduler import schedule
 from cemrs_itags.scheduling.timing import forward_pass
 from cemrs_itags.search.best_first import AllocationSearch
@@ -42,6 +42,31 @@ def test_order_descent_finds_the_orders_the_list_rules_miss() -> None:
         # what it returns is the forward pass of its own routes: a valid schedule
         again = forward_pass(t, plan, found.schedule.routes, t.precedence)
         assert again is not None and again.finish == found.schedule.finish
+
+
+def test_the_order_timer_gives_the_forward_pass_values_to_the_last_bit() -> None:
+    import random
+
+    d = sar_problem(10, 20, 4)
+    t = tables_of(d)
+    plan = [tuple(sorted(d.robot_index[r] for r in BEST_10X20_SEED4[task.name])) for task in d.tasks]
+    a, b = t.precedence[0]
+    n = plan[a][0]
+    plan[b] = tuple(sorted({*plan[b], n}))  # robot n does both ends of a precedence pair
+    timer = Timer(t, plan, t.precedence)
+    rng = random.Random(7)
+    base = [[m for m in range(t.n_tasks) if k in plan[m]] for k in range(t.n_robots)]
+    cycles = 0
+    for _ in range(300):
+        routes = [rng.sample(r, len(r)) for r in base]
+        exact = forward_pass(t, plan, routes, t.precedence)
+        got = timer.value(routes)
+        if exact is None:  # n took b before a
+            cycles += 1
+            assert got is None
+        else:
+            assert got == (exact.makespan, sum(exact.finish))
+    assert 0 < cycles < 300  # both kinds were checked
 
 
 def test_order_descent_stops_at_its_budget_and_never_lengthens() -> None:
