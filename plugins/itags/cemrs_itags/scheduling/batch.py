@@ -46,11 +46,10 @@ class BatchScheduler:
         ``durations[k, m]`` is beta_m of plan k's coalition."""
         if not plans:
             return []
-        slots = max(1, max(len(c) for plan in plans for c in plan))
-        members = np.full((len(plans), self.n_tasks, slots), -1, dtype=np.int64)
-        for k, plan in enumerate(plans):
-            for m, c in enumerate(plan):
-                members[k, m, :len(c)] = c
+        flat = [c for plan in plans for c in plan]
+        slots = max(1, max(map(len, flat)))
+        padded = {c: (*c, *(-1,) * (slots - len(c))) for c in set(flat)}  # one numpy call, not one per task
+        members = np.array([padded[c] for c in flat], dtype=np.int64).reshape(len(plans), self.n_tasks, slots)
         # the rules' schedules side by side, one block of rows per rule: a third of the numpy
         # calls of running them one after another, for the same float operations
         tails = self._tails(durations)

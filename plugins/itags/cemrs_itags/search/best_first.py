@@ -172,6 +172,11 @@ class AllocationSearch:
 
     def _children(self, node: _Node) -> list[_Node]:
         made: list[tuple[Coalitions, np.ndarray]] = []
+        filled: list[Coalitions] = []
+        rows: list[list[float]] = []
+        # a child changes one task's coalition: its filling and durations are its parent's but there
+        base = self.filler.fill(node.coalitions)
+        row = [self.filler.duration(m, c) for m, c in enumerate(base)]
         for m in range(self.t.n_tasks):
             lacking = node.shortfall[m] > EPS
             short = bool(lacking.any())
@@ -186,7 +191,10 @@ class AllocationSearch:
                 shortfall = node.shortfall.copy()
                 shortfall[m] = np.maximum(shortfall[m] - self.Q[n], 0.0)
                 made.append((coalitions, shortfall))
-        values = self.filler.values([self.filler.fill(c) for c, _ in made])  # all siblings at once
+                own = self.filler.complete(m, members)
+                filled.append(base[:m] + (own,) + base[m + 1:])
+                rows.append([*row[:m], self.filler.duration(m, own), *row[m + 1:]])
+        values = self.filler.values(filled, rows=rows)  # all siblings at once
         return [self._node(c, s, v, scored=True) for (c, s), v in zip(made, values, strict=True)]
 
     def _new_children(self, node: _Node, seen: set[Coalitions]) -> list[_Node]:

@@ -107,15 +107,19 @@ class Filler:
         """The allocation with every coalition completed to cover its task."""
         return tuple(self.complete(m, c) for m, c in enumerate(coalitions))
 
-    def values(self, plans: Sequence[Coalitions], count: bool = True) -> list[Value | None]:
+    def values(self, plans: Sequence[Coalitions], count: bool = True,
+               rows: Sequence[Sequence[float]] | None = None) -> list[Value | None]:
         """(makespan, sum of finishes) of each plan's list schedule, as ``fast_schedule``
         gives it; the plans not seen before are scheduled side by side (``batch``). Each
-        plan counts as one scheduler call unless ``count`` is false."""
+        plan counts as one scheduler call unless ``count`` is false. ``rows``, when given,
+        holds each plan's durations (``duration`` of its coalitions), known to the caller."""
         if count:
             self.scheduler_calls += len(plans)
         missing = list(dict.fromkeys(p for p in plans if p not in self._memo))
         if len(missing) >= BATCH:
-            durations = np.array([[self.duration(m, c) for m, c in enumerate(p)] for p in missing], dtype=float)
+            known = {} if rows is None else dict(zip(plans, rows, strict=True))
+            durations = np.array([known[p] if p in known else [self.duration(m, c) for m, c in enumerate(p)]
+                                  for p in missing], dtype=float)
             for plan, value in zip(missing, self.batch.values(missing, durations, self.priority), strict=True):
                 self._memo[plan] = value
         for plan in missing if len(missing) < BATCH else ():  # too few to pay numpy's overhead
