@@ -87,13 +87,24 @@ class BatchScheduler:
         # per member slot j (K x M): whether it is filled, its robot, and flat indices into K x N
         present = [members[:, :, j] >= 0 for j in range(slots)]
         robot = [np.where(present[j], members[:, :, j], 0) for j in range(slots)]
-        cell = [rows[:, None] * n_count + robot[j] for j in range(slots)]
-        base = [robot[j] * ((m_count + 1) * m_count) + task for j in range(slots)]
+        cell = [(rows[:, None] * n_count + robot[j]).ravel() for j in range(slots)]
+        base = [(robot[j] * ((m_count + 1) * m_count) + task).ravel() for j in range(slots)]
         avail = np.zeros(k_count * n_count)
         where = np.full(k_count * n_count, m_count)  # every robot at its start
+        # arrive[j]: when member j of each task would reach it from where it stands (-inf: no
+        # member j). Only the robots of the task just placed move, so only their entries are
+        # computed again (the same sums, so the same floats, at a fraction of the work).
+        arrive = []
+        for j in range(slots):
+            a = avail[cell[j]] + travel[base[j] + where[cell[j]] * m_count]
+            a[~present[j].ravel()] = -np.inf
+            arrive.append(a.reshape(k_count, m_count))
+        flat_present = [p.ravel() for p in present]
+        moved_flag = np.zeros(k_count * n_count, dtype=bool)
         ready_at = np.zeros((k_count, m_count))
         indeg = np.broadcast_to(self.indeg, (k_count, m_count)).copy()
-        placed = np.zeros((k_count, m_count), dtype=bool)
+        blocked = indeg > 0  # placed, or waiting on a predecessor
+        has_succ = np.asarray(self.succ.any(axis=1))
         makespan, flow = np.zeros(k_count), np.zeros(k_count)
         valid = np.ones(k_count, dtype=bool)
         by_order = None if first_given is None else (rows >= first_given)[:, None]
@@ -101,23 +112,35 @@ class BatchScheduler:
             for _ in range(m_count):
                 start = ready_at
                 for j in range(slots):  # the latest of the members' arrivals, as the scalar loop takes it
-                    arrive = avail[cell[j]] + travel[base[j] + where[cell[j]] * m_count]
-                    start = np.maximum(start, np.where(present[j], arrive, -np.inf))
-                ready = (indeg == 0) & ~placed
-                key = start - tail if by_order is None else np.where(by_order, given, start - tail)
-                pick = np.where(ready, key, np.inf).argmin(axis=1)
+                    start = np.maximum(start, arrive[j])
+                key = np.asarray(start - tail if by_order is None else np.where(by_order, given, start - tail))
+                key[blocked] = np.inf
+                pick = key.argmin(axis=1)
                 s = start[rows, pick]
-                valid &= ready[rows, pick] & np.isfinite(s)
+                valid &= ~blocked[rows, pick] & np.isfinite(s)
                 f = s + durations[rows, pick]
                 makespan = np.maximum(makespan, f)
                 flow = flow + f
-                placed[rows, pick] = True
+                blocked[rows, pick] = True
                 chosen = members[rows, pick]  # K x J
                 held = np.nonzero(chosen >= 0)
                 moved = held[0] * n_count + chosen[held]
                 avail[moved] = f[held[0]]
                 where[moved] = pick[held[0]]
-                after = self.succ[pick]
-                ready_at = np.where(after, np.maximum(ready_at, f[:, None]), ready_at)
-                indeg = indeg - after
+                moved_flag[moved] = True
+                for j in range(slots):
+                    stale = np.flatnonzero(moved_flag[cell[j]] & flat_present[j])
+                    if stale.size:
+                        c = cell[j][stale]
+                        arrive[j].ravel()[stale] = avail[c] + travel[base[j][stale] + where[c] * m_count]
+                moved_flag[moved] = False
+                after_rows = np.flatnonzero(has_succ[pick])  # only rows whose pick has successors
+                if after_rows.size:
+                    after = self.succ[pick[after_rows]]
+                    sub = ready_at[after_rows]
+                    ready_at[after_rows] = np.where(after, np.maximum(sub, f[after_rows, None]), sub)
+                    left = indeg[after_rows] - after
+                    indeg[after_rows] = left
+                    freed = after & (left == 0)
+                    blocked[after_rows] &= ~freed
         return makespan, flow, valid
