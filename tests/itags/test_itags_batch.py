@@ -10,13 +10,17 @@ from itags_support import tables_of
 
 from cemrs_core.generate import sar_problem
 from cemrs_itags.options import ItagsOptions
+from cemrs_itags.scheduling import batch as batch_module
 from cemrs_itags.scheduling.batch import BatchScheduler
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule
 from cemrs_itags.search.best_first import AllocationSearch
 
 
+@pytest.mark.parametrize("loop", ["small", "large"])
 @pytest.mark.parametrize("robots, tasks, seed", [(4, 7, 0), (6, 12, 1), (10, 20, 4)])
-def test_batch_values_equal_the_scalar_list_schedules(robots: int, tasks: int, seed: int) -> None:
+def test_batch_values_equal_the_scalar_list_schedules(robots: int, tasks: int, seed: int, loop: str,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(batch_module, "LARGE_FROM", 10**12 if loop == "small" else 0)  # each loop on every batch
     d = sar_problem(robots, tasks, seed)
     t = tables_of(d)
     filler = AllocationSearch(t, ItagsOptions(default_plan_effort=0, default_plan_solver=0)).filler

@@ -21,6 +21,7 @@ from cemrs_itags.scheduling.listsched import Precedence
 from cemrs_itags.tables import Tables
 
 Value = tuple[float, float]  # (makespan, sum of finishes)
+LARGE_FROM = 5000  # rows x tasks from which the incremental loop is faster (measured at 10x20 and 20x40)
 
 
 class BatchScheduler:
@@ -78,7 +79,61 @@ class BatchScheduler:
     def _rule(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
               given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(makespan, flow, valid) of the list schedule of every row: the ready task of least
-        start minus ``tail``, or, from row ``first_given`` on, of least ``given`` priority."""
+        start minus ``tail``, or, from row ``first_given`` on, of least ``given`` priority.
+        Two loops with the same float operations: for a small batch the fewest numpy calls
+        win, for a large one the least work (the tests run both)."""
+        small = members.shape[0] * members.shape[1] < LARGE_FROM
+        return (self._small if small else self._large)(members, durations, tail, given, first_given)
+
+    def _small(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
+              given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``_rule`` for few rows: every arrival computed again at each step (fewer numpy calls)."""
+        k_count, m_count, slots = members.shape
+        n_count = self.n_robots
+        rows = np.arange(k_count)
+        travel = self.travel.ravel()
+        task = np.arange(m_count)[None, :]
+        # per member slot j (K x M): whether it is filled, its robot, and flat indices into K x N
+        present = [members[:, :, j] >= 0 for j in range(slots)]
+        robot = [np.where(present[j], members[:, :, j], 0) for j in range(slots)]
+        cell = [rows[:, None] * n_count + robot[j] for j in range(slots)]
+        base = [robot[j] * ((m_count + 1) * m_count) + task for j in range(slots)]
+        avail = np.zeros(k_count * n_count)
+        where = np.full(k_count * n_count, m_count)  # every robot at its start
+        ready_at = np.zeros((k_count, m_count))
+        indeg = np.broadcast_to(self.indeg, (k_count, m_count)).copy()
+        placed = np.zeros((k_count, m_count), dtype=bool)
+        makespan, flow = np.zeros(k_count), np.zeros(k_count)
+        valid = np.ones(k_count, dtype=bool)
+        by_order = None if first_given is None else (rows >= first_given)[:, None]
+        with np.errstate(invalid="ignore"):
+            for _ in range(m_count):
+                start = ready_at
+                for j in range(slots):  # the latest of the members' arrivals, as the scalar loop takes it
+                    arrive = avail[cell[j]] + travel[base[j] + where[cell[j]] * m_count]
+                    start = np.maximum(start, np.where(present[j], arrive, -np.inf))
+                ready = (indeg == 0) & ~placed
+                key = start - tail if by_order is None else np.where(by_order, given, start - tail)
+                pick = np.where(ready, key, np.inf).argmin(axis=1)
+                s = start[rows, pick]
+                valid &= ready[rows, pick] & np.isfinite(s)
+                f = s + durations[rows, pick]
+                makespan = np.maximum(makespan, f)
+                flow = flow + f
+                placed[rows, pick] = True
+                chosen = members[rows, pick]  # K x J
+                held = np.nonzero(chosen >= 0)
+                moved = held[0] * n_count + chosen[held]
+                avail[moved] = f[held[0]]
+                where[moved] = pick[held[0]]
+                after = self.succ[pick]
+                ready_at = np.where(after, np.maximum(ready_at, f[:, None]), ready_at)
+                indeg = indeg - after
+        return makespan, flow, valid
+
+    def _large(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
+              given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``_rule`` for many rows: arrivals and precedence kept and updated where they change."""
         k_count, m_count, slots = members.shape
         n_count = self.n_robots
         rows = np.arange(k_count)
