@@ -46,6 +46,7 @@ __all__ = ["PathPlan", "ShortestPaths", "map_fingerprint"]
 _MAPS = 16  # maps kept in the process-wide cache (least recently used dropped first)
 _SOURCES = 64  # single-source grid searches kept per grid map
 SMALL_GRAPH = 100  # corners up to which the visibility graph is searched without scipy (~20 ms)
+BOX_SLACK = 1e-6  # metres: a point this far outside an obstacle's box neither lies in it nor on its boundary
 
 
 @dataclass(frozen=True)
@@ -109,6 +110,7 @@ class _Polygons:
     dist: np.ndarray = field(init=False)  # V x V shortest corner-to-corner lengths (inf: none)
     pred: np.ndarray = field(init=False)  # V x V Dijkstra predecessors (-9999: none)
     reach: dict[XY, tuple[np.ndarray, np.ndarray, np.ndarray]] = field(default_factory=dict)
+    free: dict[XY, bool] = field(default_factory=dict)  # is_free of the query ends (they recur)
 
     def __post_init__(self) -> None:
         world = self.world
@@ -191,7 +193,11 @@ class _Polygons:
         if p not in self.reach:
             n = len(self.corners)
             # segment_free also refuses a segment from a point on an obstacle's boundary
-            touched = [k for k, poly in enumerate(self.world.polygons) if point_in_polygon(p, poly)]
+            # (only an obstacle whose box holds p, to far more than geometry's eps, can touch it)
+            x, y = p
+            near = np.flatnonzero((self._boxes[:, 0] - BOX_SLACK <= x) & (x <= self._boxes[:, 2] + BOX_SLACK)
+                                  & (self._boxes[:, 1] - BOX_SLACK <= y) & (y <= self._boxes[:, 3] + BOX_SLACK))
+            touched = [int(k) for k in near if point_in_polygon(p, self.world.polygons[k])]
             ends = np.repeat([p], n, axis=0)
             seen = self._tangent(np.arange(n), ends)
             seen[seen] = ~self._blocked(ends[seen], self.corners[seen], touched)
@@ -201,9 +207,14 @@ class _Polygons:
             self.reach[p] = (total[leave, np.arange(n)], leave, first)
         return self.reach[p]
 
+    def _free(self, p: XY) -> bool:
+        if p not in self.free:
+            self.free[p] = self.world.is_free(p)
+        return self.free[p]
+
     def between(self, a: XY, b: XY) -> PathPlan | None:
         world = self.world
-        if not (world.is_free(a) and world.is_free(b)):
+        if not (self._free(a) and self._free(b)):
             return None
         if world.segment_free(a, b):
             return PathPlan.through((a, b))
