@@ -14,6 +14,7 @@ needs the routes asks ``fast_schedule`` for the one allocation it keeps.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 
@@ -39,6 +40,7 @@ class BatchScheduler:
         for m, after in enumerate(precedence.succ):
             self.succ[m, list(after)] = True
         self.indeg = np.asarray(precedence.indeg, dtype=np.int64)
+        self.has_succ = np.asarray(self.succ.any(axis=1))
         self.prec = precedence
 
     def values(self, plans: Sequence[Sequence[Sequence[int]]], durations: np.ndarray,
@@ -85,19 +87,22 @@ class BatchScheduler:
         small = members.shape[0] * members.shape[1] < LARGE_FROM
         return (self._small if small else self._large)(members, durations, tail, given, first_given)
 
+    def _slots(self, members: np.ndarray) -> _Slots:
+        k_count, m_count, slots = members.shape
+        rows = np.arange(k_count)
+        task = np.arange(m_count)[None, :]
+        present = [members[:, :, j] >= 0 for j in range(slots)]
+        robot = [np.where(present[j], members[:, :, j], 0) for j in range(slots)]
+        return _Slots(rows, present, [rows[:, None] * self.n_robots + robot[j] for j in range(slots)],
+                      [robot[j] * ((m_count + 1) * m_count) + task for j in range(slots)])
+
     def _small(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
-              given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+               given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``_rule`` for few rows: every arrival computed again at each step (fewer numpy calls)."""
         k_count, m_count, slots = members.shape
         n_count = self.n_robots
-        rows = np.arange(k_count)
         travel = self.travel.ravel()
-        task = np.arange(m_count)[None, :]
-        # per member slot j (K x M): whether it is filled, its robot, and flat indices into K x N
-        present = [members[:, :, j] >= 0 for j in range(slots)]
-        robot = [np.where(present[j], members[:, :, j], 0) for j in range(slots)]
-        cell = [rows[:, None] * n_count + robot[j] for j in range(slots)]
-        base = [robot[j] * ((m_count + 1) * m_count) + task for j in range(slots)]
+        rows, present, cell, base = self._slots(members)
         avail = np.zeros(k_count * n_count)
         where = np.full(k_count * n_count, m_count)  # every robot at its start
         ready_at = np.zeros((k_count, m_count))
@@ -121,29 +126,22 @@ class BatchScheduler:
                 makespan = np.maximum(makespan, f)
                 flow = flow + f
                 placed[rows, pick] = True
-                chosen = members[rows, pick]  # K x J
-                held = np.nonzero(chosen >= 0)
-                moved = held[0] * n_count + chosen[held]
-                avail[moved] = f[held[0]]
-                where[moved] = pick[held[0]]
+                self._move(members, rows, pick, f, avail, where)
                 after = self.succ[pick]
                 ready_at = np.where(after, np.maximum(ready_at, f[:, None]), ready_at)
                 indeg = indeg - after
         return makespan, flow, valid
 
     def _large(self, members: np.ndarray, durations: np.ndarray, tail: np.ndarray,
-              given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+               given: np.ndarray | None, first_given: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``_rule`` for many rows: arrivals and precedence kept and updated where they change."""
         k_count, m_count, slots = members.shape
         n_count = self.n_robots
-        rows = np.arange(k_count)
         travel = self.travel.ravel()
-        task = np.arange(m_count)[None, :]
-        # per member slot j (K x M): whether it is filled, its robot, and flat indices into K x N
-        present = [members[:, :, j] >= 0 for j in range(slots)]
-        robot = [np.where(present[j], members[:, :, j], 0) for j in range(slots)]
-        cell = [(rows[:, None] * n_count + robot[j]).ravel() for j in range(slots)]
-        base = [(robot[j] * ((m_count + 1) * m_count) + task).ravel() for j in range(slots)]
+        rows, present2d, cell2d, base2d = self._slots(members)
+        present = [p.ravel() for p in present2d]
+        cell = [c.ravel() for c in cell2d]
+        base = [b.ravel() for b in base2d]
         avail = np.zeros(k_count * n_count)
         where = np.full(k_count * n_count, m_count)  # every robot at its start
         # arrive[j]: when member j of each task would reach it from where it stands (-inf: no
@@ -152,14 +150,12 @@ class BatchScheduler:
         arrive = []
         for j in range(slots):
             a = avail[cell[j]] + travel[base[j] + where[cell[j]] * m_count]
-            a[~present[j].ravel()] = -np.inf
+            a[~present[j]] = -np.inf
             arrive.append(a.reshape(k_count, m_count))
-        flat_present = [p.ravel() for p in present]
         moved_flag = np.zeros(k_count * n_count, dtype=bool)
         ready_at = np.zeros((k_count, m_count))
         indeg = np.broadcast_to(self.indeg, (k_count, m_count)).copy()
         blocked = indeg > 0  # placed, or waiting on a predecessor
-        has_succ = np.asarray(self.succ.any(axis=1))
         makespan, flow = np.zeros(k_count), np.zeros(k_count)
         valid = np.ones(k_count, dtype=bool)
         by_order = None if first_given is None else (rows >= first_given)[:, None]
@@ -177,25 +173,41 @@ class BatchScheduler:
                 makespan = np.maximum(makespan, f)
                 flow = flow + f
                 blocked[rows, pick] = True
-                chosen = members[rows, pick]  # K x J
-                held = np.nonzero(chosen >= 0)
-                moved = held[0] * n_count + chosen[held]
-                avail[moved] = f[held[0]]
-                where[moved] = pick[held[0]]
+                moved = self._move(members, rows, pick, f, avail, where)
                 moved_flag[moved] = True
                 for j in range(slots):
-                    stale = np.flatnonzero(moved_flag[cell[j]] & flat_present[j])
+                    stale = np.flatnonzero(moved_flag[cell[j]] & present[j])
                     if stale.size:
                         c = cell[j][stale]
                         arrive[j].ravel()[stale] = avail[c] + travel[base[j][stale] + where[c] * m_count]
                 moved_flag[moved] = False
-                after_rows = np.flatnonzero(has_succ[pick])  # only rows whose pick has successors
+                after_rows = np.flatnonzero(self.has_succ[pick])  # only rows whose pick has successors
                 if after_rows.size:
                     after = self.succ[pick[after_rows]]
                     sub = ready_at[after_rows]
                     ready_at[after_rows] = np.where(after, np.maximum(sub, f[after_rows, None]), sub)
                     left = indeg[after_rows] - after
                     indeg[after_rows] = left
-                    freed = after & (left == 0)
-                    blocked[after_rows] &= ~freed
+                    blocked[after_rows] &= ~(after & (left == 0))
         return makespan, flow, valid
+
+    def _move(self, members: np.ndarray, rows: np.ndarray, pick: np.ndarray, f: np.ndarray,
+              avail: np.ndarray, where: np.ndarray) -> np.ndarray:
+        """The members of each row's placed task become free at its finish, at its destination;
+        their flat indices into K x N."""
+        chosen = members[rows, pick]  # K x J
+        held = np.nonzero(chosen >= 0)
+        moved = held[0] * self.n_robots + chosen[held]
+        avail[moved] = f[held[0]]
+        where[moved] = pick[held[0]]
+        return moved
+
+
+class _Slots(NamedTuple):
+    """Per member slot j (K x M): whether it is filled, and flat indices of its robot into
+    K x N (``cell``) and of its travel from a robot's start or a task (``base``)."""
+
+    rows: np.ndarray
+    present: list[np.ndarray]
+    cell: list[np.ndarray]
+    base: list[np.ndarray]
