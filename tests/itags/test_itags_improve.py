@@ -9,9 +9,9 @@ from cemrs_core.testing import check_solution
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule, list_schedule
-from cemrs_itags.scheduling.orders import Timer, descend_orders
+from cemrs_itags.scheduling.orders import descend_orders
 from cemrs_itags.scheduling.scheduler import schedule
-from cemrs_itags.scheduling.timing import forward_pass
+from cemrs_itags.scheduling.timing import Timer, forward_pass
 from cemrs_itags.search.best_first import AllocationSearch
 from cemrs_itags.search.moves import Moves
 

@@ -64,7 +64,7 @@ FINALISTS = 16  # near misses of a descent given better orders before a kick
 FINALIST_SLACK = 0.08  # how much longer than the incumbent (by list schedule) a near miss may be
 ORDER_PASSES = 400  # forward passes one order descent may spend
 LISTED_EVALS = 3  # one scalar list schedule with its routes, in evaluations
-PASS_EVALS = 0.06  # what one timed order (``orders.Timer``) costs, in evaluations
+PASS_EVALS = 0.06  # what one timed order (``timing.Timer``) costs, in evaluations
 POLISH_EVALS = 30  # what building and presolving that model costs, in evaluations
 
 Value = tuple[float, float]  # (makespan, sum of finishes)
