@@ -123,11 +123,11 @@ def test_small_visibility_graphs_get_scipys_shortest_paths_without_scipy(seed: i
 
     from cemrs_core.dijkstra import all_pairs
     from cemrs_core.generate import sar_problem
-    from cemrs_core.paths import SMALL_GRAPH, _Polygons
+    from cemrs_core.visibility import SMALL_GRAPH, PolygonPaths
 
     for world in (load_scenario(f"sar-{seed + 1}").map, load_scenario(f"sar-{seed + 4}").map,
                   sar_problem(4, 7, seed).map):
-        g = _Polygons(world)
+        g = PolygonPaths(world)
         n = len(g.corners)
         assert n <= SMALL_GRAPH
         i, j, w = g.visible_edges()
