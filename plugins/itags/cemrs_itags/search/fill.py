@@ -115,18 +115,23 @@ class Filler:
         holds each plan's durations (``duration`` of its coalitions), known to the caller."""
         if count:
             self.scheduler_calls += len(plans)
-        missing = list(dict.fromkeys(p for p in plans if p not in self._memo))
+        return self.scored(plans, self._memo, self.priority, rows)
+
+    def scored(self, plans: Sequence[Coalitions], memo: dict[Coalitions, Value | None],
+               priority: Sequence[float] | None, rows: Sequence[Sequence[float]] | None = None
+               ) -> list[Value | None]:
+        """``values`` with the caller's memo and list-schedule priority (nothing counted)."""
+        missing = list(dict.fromkeys(p for p in plans if p not in memo))
+        known = {} if rows is None else dict(zip(plans, rows, strict=True))
+        durations = [known[p] if p in known else [self.duration(m, c) for m, c in enumerate(p)] for p in missing]
         if len(missing) >= BATCH:
-            known = {} if rows is None else dict(zip(plans, rows, strict=True))
-            durations = np.array([known[p] if p in known else [self.duration(m, c) for m, c in enumerate(p)]
-                                  for p in missing], dtype=float)
-            for plan, value in zip(missing, self.batch.values(missing, durations, self.priority), strict=True):
-                self._memo[plan] = value
-        for plan in missing if len(missing) < BATCH else ():  # too few to pay numpy's overhead
-            found = fast_schedule(self.t, plan, [self.duration(m, c) for m, c in enumerate(plan)], self.prec,
-                                  priority=self.priority)
-            self._memo[plan] = None if found is None else (found.makespan, found.flow)
-        return [self._memo[p] for p in plans]
+            batched = self.batch.values(missing, np.array(durations, dtype=float), priority)
+            for plan, value in zip(missing, batched, strict=True):
+                memo[plan] = value
+        for plan, row in zip(missing, durations, strict=True) if len(missing) < BATCH else ():  # too few for numpy
+            found = fast_schedule(self.t, plan, list(row), self.prec, priority=priority)
+            memo[plan] = None if found is None else (found.makespan, found.flow)
+        return [memo[p] for p in plans]
 
     def complete(self, m: int, members: tuple[int, ...]) -> tuple[int, ...]:
         """Task m's coalition made to cover it (itself when it already does)."""

@@ -39,8 +39,6 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import numpy as np
-
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling.listsched import FastSchedule, fast_schedule
 from cemrs_itags.scheduling.orders import descend_orders
@@ -166,17 +164,7 @@ class Improver:
 
     def _values(self, plans: Sequence[Coalitions]) -> list[Value | None]:
         """The values of ``plans`` (not counted: the callers count what they use)."""
-        missing = list(dict.fromkeys(p for p in plans if p not in self._memo))
-        if len(missing) >= BATCH:
-            durations = np.array([self._durations(p) for p in missing])
-            for plan, value in zip(missing, self.filler.batch.values(missing, durations, self._priority),
-                                   strict=True):
-                self._memo[plan] = value
-        else:
-            for plan in missing:
-                found = fast_schedule(self.t, plan, self._durations(plan), self.filler.prec, priority=self._priority)
-                self._memo[plan] = None if found is None else (found.makespan, found.flow)
-        return [self._memo[p] for p in plans]
+        return self.filler.scored(plans, self._memo, self._priority)
 
     def _value(self, plan: Coalitions) -> Value | None:
         self.evaluations += 1
