@@ -53,3 +53,16 @@ def test_the_solver_default_plan_is_never_worse_than_local_search_alone() -> Non
         assert a is not None and b is not None and a <= b
         if d.name.startswith("sar-3"):  # local search is stuck 12% above the optimum there
             assert a[0] < b[0] * 0.95
+
+
+@pytest.mark.parametrize("seed", [0, 3, 6])
+def test_the_lean_solver_proves_the_same_optimum_as_the_full_one(seed: int) -> None:
+    # the default plan's CP-SAT runs without presolve and LP (5-9x faster on small models):
+    # it must still prove the optimum, and the same one
+    tables = tables_of(sar_problem(4, 7, seed))
+    full = optimum(tables, ItagsOptions(), 20.0)
+    lean = optimum(tables, ItagsOptions(), 20.0, lean=True)
+    assert full.optimal and lean.optimal and full.schedule is not None and lean.schedule is not None
+    assert lean.schedule.makespan == pytest.approx(full.schedule.makespan, abs=ItagsOptions().scheduler_resolution)
+    search = AllocationSearch(tables, ItagsOptions())
+    assert search.filler.optimum == pytest.approx(full.schedule.makespan, abs=ItagsOptions().scheduler_resolution)

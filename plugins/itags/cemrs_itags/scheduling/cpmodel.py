@@ -23,6 +23,7 @@ from cemrs_itags.tables import Tables
 
 Membership = bool | cp_model.IntVar
 TRAIT_SCALE = 10**6  # traits and requirements become integers of 1e-6
+LEAN_TASKS = 12  # schedules of problems this small are solved lean (``solver_for``): 4x7 and 6x12 measured
 
 
 @dataclass
@@ -176,8 +177,13 @@ def add_schedule_hint(sm: ScheduleModel, schedule: Schedule) -> None:
             sm.model.add_hint(lit, arc in used)
 
 
-def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:
-    """One worker, a fixed seed and a deterministic effort bound: same input, same answer."""
+def solver_for(deterministic_seconds: float, seed: int, lean: bool = False) -> cp_model.CpSolver:
+    """One worker, a fixed seed and a deterministic effort bound: same input, same answer.
+
+    ``lean``: no presolve and no linear relaxation. On the allocation models of small
+    problems (4x7, 6x12) the LP and the presolve cost 5-9 times the wall time of the search
+    and prove nothing it does not: without them CP-SAT proves a 4x7 optimum in 8 ms instead
+    of 50-80, and in 0.1 deterministic seconds at 6x12 finds shorter plans and proves more."""
     solver = cp_model.CpSolver()
     solver.parameters.num_workers = 1
     solver.parameters.random_seed = seed
@@ -185,6 +191,9 @@ def solver_for(deterministic_seconds: float, seed: int) -> cp_model.CpSolver:
     # presolve probing costs wall time its deterministic clock barely counts (seconds at
     # 10x20); the models here are solved as well without it
     solver.parameters.cp_model_probing_level = 0
+    if lean:
+        solver.parameters.linearization_level = 0
+        solver.parameters.cp_model_presolve = False
     # Ctrl-C stops cemrs, not the search: CP-SAT's own handler would return a cut plan, and it
     # aborts the process (std::bad_function_call) on a Ctrl-C after the solve
     solver.parameters.catch_sigint_signal = False

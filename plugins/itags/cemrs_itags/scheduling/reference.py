@@ -36,11 +36,12 @@ class Reference:
 
 
 def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float, seed: int = 0,
-            hint: Schedule | None = None) -> Reference:
+            hint: Schedule | None = None, lean: bool = False) -> Reference:
     """The makespan-optimal allocation and schedule (or the best found and a bound).
 
     ``hint``, a valid schedule of some full allocation, is given to CP-SAT as its first
-    solution (its coalitions, starts and robot orders)."""
+    solution (its coalitions, starts and robot orders); ``lean``, CP-SAT without presolve
+    and linear relaxation (``cpmodel.solver_for``), for small models."""
     model = cp_model.CpModel()
     member: list[list[Membership]] = [
         [model.new_bool_var(f"x{m},{n}") if tables.can_work(n, m) else False
@@ -65,7 +66,7 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
                 if not isinstance(x, bool):
                     model.add_hint(x, m in hint.routes[n])
         add_schedule_hint(sm, hint)
-    solver = solver_for(deterministic_seconds, seed)
+    solver = solver_for(deterministic_seconds, seed, lean)
     status = solver.solve(model)
     bound = solver.best_objective_bound * sm.resolution
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):

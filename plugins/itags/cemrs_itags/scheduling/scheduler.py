@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from cemrs_itags.options import ItagsOptions
-from cemrs_itags.scheduling.cpmodel import add_schedule_hint, build_model, routes_of, solver_for
+from cemrs_itags.scheduling.cpmodel import LEAN_TASKS, add_schedule_hint, build_model, routes_of, solver_for
 from cemrs_itags.scheduling.cpsat import cp_model
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
@@ -51,7 +51,7 @@ def schedule(
     sm = build_model(tables, member, precedence, options.scheduler_resolution, lambda_worst(tables))
     if hinted is not None:
         add_schedule_hint(sm, hinted)
-    solver = solver_for(options.scheduler_time_limit, seed)
+    solver = solver_for(options.scheduler_time_limit, seed, lean=tables.n_tasks <= LEAN_TASKS)
     status = solver.solve(sm.model)
     spent = solver.response_proto.deterministic_time
     chain = max(order.tails(durations), default=0.0)  # no schedule beats its longest chain

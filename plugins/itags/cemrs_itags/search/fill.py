@@ -238,7 +238,7 @@ class Filler:
         mine = None if listed is None else (listed.makespan, listed.flow)
         hint = None if listed is None else forward_pass(self.t, plan, listed.routes,
                                                         self.t.precedence)
-        ref = optimum(self.t, options, seconds, seed, hint)
+        ref = optimum(self.t, options, seconds, seed, hint, lean=True)  # a small model: see solver_for
         if ref.coalitions is None or ref.schedule is None or any(not c for c in ref.coalitions):
             return plan
         if ref.optimal:
