@@ -26,6 +26,7 @@ class Moves:
         self.t = tables
         self.filler = filler
         self.options = [filler.alternatives(m, LARGEST) for m in range(tables.n_tasks)]
+        self._covers: dict[tuple[int, tuple[int, ...]], bool] = {}
 
     def neighbours(self, plan: Coalitions, found: FastSchedule) -> Iterator[Coalitions]:
         chain, robots = self.critical(plan, found)
@@ -39,7 +40,7 @@ class Moves:
         for m in range(self.t.n_tasks):  # members a task can do without
             for n in plan[m]:
                 rest = tuple(x for x in plan[m] if x != n)
-                if rest and self.filler.covers(m, rest):
+                if rest and self.covers(m, rest):
                     yield plan[:m] + (rest,) + plan[m + 1:]
 
     def exchanges(self, plan: Coalitions, chain: list[int], robots: set[int]) -> Iterator[Coalitions]:
@@ -51,18 +52,29 @@ class Moves:
                     out = list(plan)
                     out[m], out[k] = plan[k], plan[m]
                     yield tuple(out)
+        holds = [{m for m, c in enumerate(plan) if n in c} for n in range(self.t.n_robots)]
         for n in sorted(robots):
             for o in range(self.t.n_robots):
                 if o == n:
                     continue
                 trade = {n: o, o: n}
-                out = [tuple(sorted(trade.get(x, x) for x in c)) for c in plan]
-                if all(out[m] == plan[m] or self.fits(m, out[m]) for m in range(self.t.n_tasks)):
+                out = list(plan)
+                for m in holds[n] ^ holds[o]:  # a task with both or neither stays as it is
+                    out[m] = tuple(sorted(trade.get(x, x) for x in plan[m]))
+                    if not self.fits(m, out[m]):
+                        break
+                else:
                     yield tuple(out)
 
     def fits(self, m: int, members: tuple[int, ...]) -> bool:
         able = self.filler.coverage.able[m]
-        return all(n in able for n in members) and self.filler.covers(m, members)
+        return all(n in able for n in members) and self.covers(m, members)
+
+    def covers(self, m: int, members: tuple[int, ...]) -> bool:
+        key = (m, members)
+        if key not in self._covers:  # the same few coalitions are asked about thousands of times
+            self._covers[key] = self.filler.covers(m, members)
+        return self._covers[key]
 
     def recoalitions(self, plan: Coalitions, m: int) -> Iterator[Coalitions]:
         """``plan`` with task m given another minimal coalition or one member swapped."""
@@ -74,7 +86,7 @@ class Moves:
                 if other in plan[m]:
                     continue
                 swapped = tuple(sorted([*(x for x in plan[m] if x != n), other]))
-                if self.filler.covers(m, swapped):
+                if self.covers(m, swapped):
                     yield plan[:m] + (swapped,) + plan[m + 1:]
 
     def critical(self, plan: Coalitions, found: FastSchedule) -> tuple[list[int], set[int]]:
