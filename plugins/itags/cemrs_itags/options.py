@@ -10,7 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 # an integer or a time budget; the lower limits are on each field.
 LIMITS: dict[str, float] = {
     "w_apr": 1e6, "w_nsq": 1e6, "node_budget": 10**7, "goal_nodes": 10**6, "time_limit": 86_400,
-    "improve_seconds": 3_600, "default_plan_effort": 10**5, "default_plan_solver": 3_600,
+    "improve_seconds": 3_600, "improve_chains": 64, "default_plan_effort": 10**5, "default_plan_solver": 3_600,
     "scheduler_time_limit": 3_600, "scheduler_resolution": 60, "motion_time_limit": 3_600,
     "motion_restarts": 100, "raster_cells": 10**7, "roadmap_milestones": 10**5,
 }
@@ -46,6 +46,17 @@ class ItagsOptions(BaseModel):
             "development machine converted to schedule evaluations and CP-SAT deterministic "
             "seconds (machine independent: the same input gives the same plan under any "
             "load); 0: the search's allocation as it is"
+        ),
+    )
+    improve_chains: int = Field(
+        2,
+        ge=1,
+        description=(
+            "independent chains of the improvement phase, each with improve_seconds of work, "
+            "run side by side in forked processes (one after another where the system cannot "
+            "fork: the same plan, later); the even ones start from the searched allocation, "
+            "the odd ones from the default plan; the shortest plan wins (problems of at most "
+            "10 tasks, which CP-SAT takes whole, use one)"
         ),
     )
     default_plan_effort: int = Field(

@@ -25,8 +25,8 @@ from cemrs_itags.scheduling.scheduler import schedule
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.search.best_first import AllocationSearch
 from cemrs_itags.search.canonical import canonical
-from cemrs_itags.search.fill import out_of_time
-from cemrs_itags.search.improve import Improver
+from cemrs_itags.search.chains import Chains
+from cemrs_itags.search.fill import Coalitions, out_of_time
 from cemrs_itags.tables import Tables, build_tables
 
 
@@ -58,6 +58,15 @@ class ItagsPlanner:
         if causes:
             return infeasible_solution(tables, empty, causes, self._done(stats, clock))
         search = AllocationSearch(tables, self.options, self.seed)
+        chains = Chains(tables, search, self.options, self.seed)
+        try:
+            return self._searched(tables, search, chains, stats, clock)
+        finally:
+            chains.cancel()
+
+    def _searched(self, tables: Tables, search: AllocationSearch, chains: Chains, stats: dict[str, Any],
+                  clock: float) -> Solution:
+        empty: list[tuple[int, ...]] = [() for _ in range(tables.n_tasks)]
         result = search.run()
         stats.update(nodes_expanded=result.nodes_expanded, nodes_generated=result.nodes_generated,
                      scheduler_calls=result.scheduler_calls)
@@ -70,14 +79,24 @@ class ItagsPlanner:
             return infeasible_solution(tables, empty, causes, self._done(stats, clock))
         coalitions, hint = result.coalitions, None
         if self.options.improve_seconds > 0 and result.limit != "time":
-            better = Improver(tables, search.filler, self.options, self.seed).run(
-                coalitions, self.options.improve_seconds)
-            coalitions, hint = better.coalitions, better.schedule
-            stats.update(improve_evaluations=better.evaluations, improve_polishes=better.polishes,
-                         searched_makespan=better.before)
-            stats["scheduler_calls"] += better.evaluations + better.polishes
+            coalitions, hint = self._improved(chains, coalitions, stats)
             coalitions, hint = self._canonical(tables, search, coalitions, hint, stats)
         return self._scheduled(tables, coalitions, tables.precedence, stats, clock, hint)
+
+    @staticmethod
+    def _improved(chains: Chains, coalitions: Coalitions, stats: dict[str, Any]
+                  ) -> tuple[Coalitions, Schedule | None]:
+        """The improvement phase, ``improve_chains`` chains of it side by side
+        (``search/chains.py``): the shortest plan wins, ties to the lower chain."""
+        done = chains.run(coalitions)
+        best = min(range(len(done)), key=lambda i: (done[i].after, i))
+        evaluations = sum(d.evaluations for d in done)
+        polishes = sum(d.polishes for d in done)
+        stats.update(improve_evaluations=evaluations, improve_polishes=polishes, searched_makespan=done[0].before)
+        if len(done) > 1:
+            stats.update(improve_chains=len(done), improve_best_chain=best)
+        stats["scheduler_calls"] += evaluations + polishes
+        return done[best].coalitions, done[best].schedule
 
     def _canonical(self, tables: Tables, search: AllocationSearch, coalitions: Any, hint: Schedule | None,
                    stats: dict[str, Any]) -> tuple[Any, Schedule | None]:
