@@ -96,6 +96,23 @@ def test_time_limit_bounds_the_paths_of_a_huge_map_too() -> None:
     assert again.stats["plan_seconds"] < 1.0 + 5
 
 
+def test_no_plan_from_the_solver_alone_is_an_answer_naming_the_limit_not_a_made_up_plan() -> None:
+    # it used to plan every robot on every task: feasible, ten times too long, unmarked
+    d = sar_problem(10, 20, 0)
+    s = ExactPlanner(ExactOptions(hint="", deterministic_time=0.01, time_limit=600)).plan(d)
+    assert not s.feasible and s.makespan is None
+    assert [c.model_dump() for c in s.causes] == [{"kind": "search_limit", "what": "deterministic_time", "limit": 0.01}]
+    assert s.stats["search_limit"] == "deterministic_time" and "time_limit_reached" not in s.stats
+
+
+def test_a_plan_the_wall_clock_cut_says_so_and_a_proven_one_does_not() -> None:
+    cut = ExactPlanner(ExactOptions(time_limit=4, deterministic_time=1000)).plan(sar_problem(10, 20, 0))
+    assert cut.feasible and check_solution(sar_problem(10, 20, 0), cut) == []
+    assert cut.stats["time_limit_reached"] is True and cut.stats["optimal"] is False
+    proven = ExactPlanner().plan(load_scenario("sar-1"))
+    assert proven.stats["optimal"] is True and "time_limit_reached" not in proven.stats
+
+
 def test_the_options_have_upper_limits() -> None:
     assert ExactOptions.model_validate({"time_limit": "86400", "resolution": "1e-6"}).time_limit == 86400
     for key, value in [("time_limit", "86401"), ("resolution", "1e-300"), ("complete_time_limit", "3601")]:

@@ -62,6 +62,15 @@ def candidates(domain: Domain, travel: Travel, m: int) -> list[int]:
     return [n for n in able if (domain.Q[n][need] > 0).any()]
 
 
+def arc_count(domain: Domain, travel: Travel) -> int:
+    """The robot-task arcs of the model with free coalitions: what building it costs."""
+    tasks = [0] * travel.n_robots
+    for m in range(travel.n_tasks):
+        for n in candidates(domain, travel, m):
+            tasks[n] += 1
+    return sum(k * k for k in tasks)
+
+
 def build(domain: Domain, travel: Travel, fixed: Sequence[Sequence[int]] | None,
           precedence: Sequence[tuple[int, int]], resolution: float, horizon: float) -> JointModel:
     """The model; ``fixed`` gives every task's coalition (None: the solver chooses them)."""

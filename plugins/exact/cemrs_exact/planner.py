@@ -6,7 +6,10 @@ and lets the solver improve it and raise its lower bound until it proves the opt
 its ``deterministic_time`` or the ``time_limit`` runs out. The best plan found (the hint
 when CP-SAT finds nothing better) is timed by ``schedule_allocation`` from its allocation
 and each robot's order, so it keeps the core's timing semantics exactly; ``stats.gap`` is
-(makespan - lower bound) / makespan, 0 when the optimum is proven.
+(makespan - lower bound) / makespan: with the optimum proven, only the model's rounding of
+times to ``resolution`` (about 1e-5). Without a hint and with no plan from CP-SAT within its
+limits, S is infeasible with a ``search_limit`` cause naming the limit; ``time_limit_reached``
+says the wall clock, not the input, shaped the answer (as ITAGS says it).
 
 ``time_limit`` bounds the whole call (issue 14): the map's shortest paths are found under
 the core's ``paths_deadline``, the hint planner runs under that same deadline (it cannot
@@ -41,11 +44,12 @@ from cemrs_core.plugin import (
     schedule_allocation,
 )
 from cemrs_exact.cpsat import cp_model
-from cemrs_exact.model import JointModel, add_hint, build, candidates, solution_of
+from cemrs_exact.model import JointModel, add_hint, arc_count, build, candidates, solution_of
 from cemrs_exact.options import ExactOptions
 from cemrs_exact.travel import Travel, travel_of
 
 _PLUGINS: dict[tuple[str, ...], Plugins] = {}  # per set of disabled entry points, loaded once
+BUILD_SECONDS_PER_ARC = 40e-6  # building the joint model, per robot-task arc (development machine)
 
 
 def _planner(name: str, seed: int) -> Planner:
@@ -92,7 +96,9 @@ class ExactPlanner:
         except PathsTimeout:
             return self._out_of_time(domain, stats, clock)
         left = deadline - time.perf_counter()
-        if left <= 0:  # the hint took it all: it is the plan, or there is none
+        # the hint took it all, or too much to build the model in what is left (at 20x40 that
+        # takes seconds): the hint is the plan, or there is none
+        if left <= BUILD_SECONDS_PER_ARC * arc_count(domain, travel):
             return _done(hint, _limited(stats, opts.time_limit), clock) if hint is not None else \
                 self._out_of_time(domain, stats, clock)
         precedence = [(domain.task_index[a], domain.task_index[b]) for a, b in domain.precedence]
@@ -102,9 +108,18 @@ class ExactPlanner:
             add_hint(jm, *_indexed(domain, hint))
         left = deadline - time.perf_counter()
         best = self._solve(domain, jm, paths, (), hint, opts.deterministic_time, left, stats)
-        if best is None:
-            return _done(schedule_allocation(domain, team, paths=paths), stats, clock)
+        if best is None:  # no hint, and CP-SAT found no plan within its limits
+            return self._none_found(domain, stats, clock)
         return _done(best, stats, clock)
+
+    def _none_found(self, domain: Domain, stats: dict[str, Any], clock: float) -> Solution:
+        """No plan from CP-SAT alone: infeasible, with the limit that stopped it as the cause."""
+        used, budget = stats.get("deterministic_time_used", 0.0), self.options.deterministic_time
+        what, limit = ("deterministic_time", budget) if used >= budget else ("time", self.options.time_limit)
+        out = Solution(feasible=False, makespan=None, allocation={t.name: [] for t in domain.tasks},
+                       causes=[SearchLimit(what=what, limit=limit)])
+        stats.update(search_limit=what, search_limit_value=limit)
+        return _done(out, stats, clock)
 
     def complete(self, domain: Domain, allocation: Allocation,
                  orders: Sequence[tuple[str, str]] | None = None) -> Solution:
@@ -156,6 +171,8 @@ class ExactPlanner:
         began = time.perf_counter()
         found = planner.plan(domain)  # under the caller's paths_deadline: it cannot extend it
         stats["hint"], stats["hint_seconds"] = name, time.perf_counter() - began
+        if found.stats.get("time_limit_reached"):
+            stats["time_limit_reached"] = True  # time shaped the hint, so the plan too
         if not found.feasible:
             return None
         routes = {r: list(p.route) for r, p in found.robots.items()}
@@ -188,6 +205,9 @@ class ExactPlanner:
         status = solver.solve(jm.model)
         stats["solver_status"] = solver.status_name(status).lower()
         stats["deterministic_time_used"] = round(solver.response_proto.deterministic_time, 3)
+        if status not in (cp_model.OPTIMAL, cp_model.INFEASIBLE) and \
+                solver.response_proto.deterministic_time < deterministic:
+            stats["time_limit_reached"] = True  # the wall clock, not the effort bound, stopped it
         best = fallback
         if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             coalitions, routes = solution_of(jm, solver)
@@ -229,7 +249,7 @@ def _horizon(travel: Travel) -> float:
 
 def _limited(stats: dict[str, Any], limit: float) -> dict[str, Any]:
     """The stats of a call the time limit stopped, as ITAGS words them."""
-    stats.update(search_limit="time", search_limit_value=limit)
+    stats.update(search_limit="time", search_limit_value=limit, time_limit_reached=True)
     return stats
 
 
