@@ -20,6 +20,7 @@ nav:
       - explainer-cemrs.md
       - explainer-cmaoe.md
       - planner-itags.md
+      - planner-exact.md
   - Plugin authors:
       - plugins.md
       - write-a-planner.md
