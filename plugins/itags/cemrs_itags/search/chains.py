@@ -13,6 +13,7 @@ from __future__ import annotations
 import os
 import pickle
 import signal
+import warnings
 from collections.abc import Callable
 from functools import partial
 from typing import TYPE_CHECKING, Any, Generic, TypeVar
@@ -29,6 +30,8 @@ T = TypeVar("T")
 
 
 class Forked(Generic[T]):
+    """``job`` started in a forked child at once; ``result`` waits for it."""
+
     def __init__(self, job: Callable[[], T]) -> None:
         self.job = job
         self._child: tuple[int, int] | None = None  # (pid, read end of its pipe)
@@ -77,7 +80,12 @@ def _fork(job: Callable[[], object]) -> tuple[int, int] | None:
     except OSError:
         return None
     try:
-        pid = os.fork()
+        with warnings.catch_warnings():
+            # Python 3.12+ warns of fork() in a threaded process (a Dask worker, the console):
+            # locks other threads hold stay locked in the child. This child only computes
+            # with its own objects and leaves by os._exit, without logging or I/O but its pipe.
+            warnings.simplefilter("ignore", DeprecationWarning)
+            pid = os.fork()
     except OSError:
         os.close(read)
         os.close(write)
