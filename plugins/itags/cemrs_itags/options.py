@@ -10,7 +10,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 # an integer or a time budget; the lower limits are on each field.
 LIMITS: dict[str, float] = {
     "w_apr": 1e6, "w_nsq": 1e6, "node_budget": 10**7, "goal_nodes": 10**6, "time_limit": 86_400,
-    "improve_seconds": 3_600, "improve_chains": 64, "default_plan_effort": 10**5, "default_plan_solver": 3_600,
+    "improve_seconds": 3_600, "improve_chains": 16, "default_plan_effort": 10**5, "default_plan_solver": 3_600,
     "scheduler_time_limit": 3_600, "scheduler_resolution": 60, "motion_time_limit": 3_600,
     "motion_restarts": 100, "raster_cells": 10**7, "roadmap_milestones": 10**5,
 }
