@@ -114,12 +114,10 @@ class ExactPlanner:
 
     def _none_found(self, domain: Domain, stats: dict[str, Any], clock: float) -> Solution:
         """No plan from CP-SAT alone: infeasible, with the limit that stopped it as the cause."""
-        used, budget = stats.get("deterministic_time_used", 0.0), self.options.deterministic_time
-        what, limit = ("deterministic_time", budget) if used >= budget else ("time", self.options.time_limit)
-        out = Solution(feasible=False, makespan=None, allocation={t.name: [] for t in domain.tasks},
-                       causes=[SearchLimit(what=what, limit=limit)])
-        stats.update(search_limit=what, search_limit_value=limit)
-        return _done(out, stats, clock)
+        budget = self.options.deterministic_time
+        if stats.get("deterministic_time_used", 0.0) >= budget:
+            return self._out_of_time(domain, stats, clock, what="deterministic_time", limit=budget)
+        return self._out_of_time(domain, stats, clock)
 
     def complete(self, domain: Domain, allocation: Allocation,
                  orders: Sequence[tuple[str, str]] | None = None) -> Solution:
@@ -182,13 +180,13 @@ class ExactPlanner:
         return timed if timed.feasible else None
 
     def _out_of_time(self, domain: Domain, stats: dict[str, Any], clock: float,
-                     asked: Allocation | None = None) -> Solution:
-        """No plan: the paths (and the hint) took the whole time limit; a completion keeps
-        the allocation it was asked for."""
-        limit = self.options.time_limit
+                     asked: Allocation | None = None, what: str = "time", limit: float | None = None) -> Solution:
+        """No plan: a limit (by default the time limit, which the paths and the hint took)
+        stopped the call first; a completion keeps the allocation it was asked for."""
+        limit = self.options.time_limit if limit is None else limit
         shown = asked.as_dict() if asked is not None else {t.name: [] for t in domain.tasks}
-        out = Solution(feasible=False, makespan=None, allocation=shown, causes=[SearchLimit(what="time", limit=limit)])
-        return _done(out, _limited(stats, limit), clock)
+        out = Solution(feasible=False, makespan=None, allocation=shown, causes=[SearchLimit(what=what, limit=limit)])
+        return _done(out, _limited(stats, limit, what), clock)
 
     def _solve(self, domain: Domain, jm: JointModel, paths: ShortestPaths, orders: Sequence[tuple[str, str]],
                fallback: Solution | None, deterministic: float, wall: float, stats: dict[str, Any]
@@ -247,9 +245,11 @@ def _horizon(travel: Travel) -> float:
     return total
 
 
-def _limited(stats: dict[str, Any], limit: float) -> dict[str, Any]:
-    """The stats of a call the time limit stopped, as ITAGS words them."""
-    stats.update(search_limit="time", search_limit_value=limit, time_limit_reached=True)
+def _limited(stats: dict[str, Any], limit: float, what: str = "time") -> dict[str, Any]:
+    """The stats of a call a limit stopped (by default the time limit), as ITAGS words them."""
+    stats.update(search_limit=what, search_limit_value=limit)
+    if what == "time":
+        stats["time_limit_reached"] = True
     return stats
 
 

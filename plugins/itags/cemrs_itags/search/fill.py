@@ -64,6 +64,7 @@ class Filler:
         self.Y = np.asarray(tables.domain.Y, dtype=float)
         self._durations: dict[tuple[int, tuple[int, ...]], float] = {}
         self._filled: dict[tuple[int, tuple[int, ...]], tuple[int, ...]] = {}
+        self._covers: dict[tuple[int, tuple[int, ...]], bool] = {}
         self.scheduler_calls = 0
         self._priority: list[float] | None = None
         self._memo: dict[Coalitions, Value | None] = {}  # siblings often fill to one plan
@@ -164,8 +165,12 @@ class Filler:
         return self._filled[key]
 
     def covers(self, m: int, members: tuple[int, ...]) -> bool:
-        """The core's coverage rule, on the plain-float rows of ``coverage``."""
-        return covers(self.coverage.traits, self.coverage.required[m], members)
+        """The core's coverage rule, on the plain-float rows of ``coverage`` (remembered: the
+        moves and the search ask about the same few coalitions thousands of times)."""
+        key = (m, members)
+        if key not in self._covers:
+            self._covers[key] = covers(self.coverage.traits, self.coverage.required[m], members)
+        return self._covers[key]
 
     def alternatives(self, m: int, largest: int = 2) -> list[tuple[int, ...]]:
         """The minimal coalitions of task m (no member can leave) of at most ``largest`` robots."""

@@ -26,7 +26,6 @@ class Moves:
         self.t = tables
         self.filler = filler
         self.options = [filler.alternatives(m, LARGEST) for m in range(tables.n_tasks)]
-        self._covers: dict[tuple[int, tuple[int, ...]], bool] = {}
 
     def neighbours(self, plan: Coalitions, found: FastSchedule) -> Iterator[Coalitions]:
         chain, robots = self.critical(plan, found)
@@ -40,7 +39,7 @@ class Moves:
         for m in range(self.t.n_tasks):  # members a task can do without
             for n in plan[m]:
                 rest = tuple(x for x in plan[m] if x != n)
-                if rest and self.covers(m, rest):
+                if rest and self.filler.covers(m, rest):
                     yield plan[:m] + (rest,) + plan[m + 1:]
 
     def exchanges(self, plan: Coalitions, chain: list[int], robots: set[int]) -> Iterator[Coalitions]:
@@ -68,13 +67,7 @@ class Moves:
 
     def fits(self, m: int, members: tuple[int, ...]) -> bool:
         able = self.filler.coverage.able[m]
-        return all(n in able for n in members) and self.covers(m, members)
-
-    def covers(self, m: int, members: tuple[int, ...]) -> bool:
-        key = (m, members)
-        if key not in self._covers:  # the same few coalitions are asked about thousands of times
-            self._covers[key] = self.filler.covers(m, members)
-        return self._covers[key]
+        return all(n in able for n in members) and self.filler.covers(m, members)
 
     def recoalitions(self, plan: Coalitions, m: int) -> Iterator[Coalitions]:
         """``plan`` with task m given another minimal coalition or one member swapped."""
@@ -86,7 +79,7 @@ class Moves:
                 if other in plan[m]:
                     continue
                 swapped = tuple(sorted([*(x for x in plan[m] if x != n), other]))
-                if self.covers(m, swapped):
+                if self.filler.covers(m, swapped):
                     yield plan[:m] + (swapped,) + plan[m + 1:]
 
     def critical(self, plan: Coalitions, found: FastSchedule) -> tuple[list[int], set[int]]:
