@@ -158,6 +158,22 @@ class Claim(BaseModel):
     value: Annotated[float, Field(allow_inf_nan=False)]  # an infinite change is stated in words
 
 
+class Segment(BaseModel):
+    """A piece of an answer's text; ``entry`` the path of the value of D it shows, if any.
+
+    The segments of a text, joined, are the text; a console makes each entry segment a
+    chip that opens that entry's editor (cemrs_core.render: ``d()``).
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    text: str
+    entry: str | None = None
+
+    def to_json(self) -> dict[str, str]:
+        return {"text": self.text} if self.entry is None else {"text": self.text, "entry": self.entry}
+
+
 class Explanation(BaseModel):
     """What an explainer answers to a foil: S', its feasibility, the factors and the text."""
 
@@ -171,6 +187,7 @@ class Explanation(BaseModel):
     causes: list[Cause] = Field(default_factory=list, alias="infeasibility")
     factors: list[Factor] = Field(default_factory=list)
     text: str
+    segments: list[Segment] = Field(default_factory=list)  # the text, values of D marked
     revealed: list[Revealed] = Field(default_factory=list)  # entries of D the text shows
     claims: list[Claim] = Field(default_factory=list)  # the numbers the text states
     notes: list[str] = Field(default_factory=list)  # e.g. questions that asked nothing new

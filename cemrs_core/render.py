@@ -3,11 +3,18 @@
 A pack is a folder of ``NAME.j2`` templates shipped as package data; ``override_dir``
 lets a user replace single templates of it (``--template-dir``). Templates receive
 structured values (factors, solutions, the domain), never pre-formatted text.
+
+Templates mark each value of D they show with the ``d(path, text)`` global
+(``{{ d("robot_types.firetruck.speed", "21 m/s") }}``). It wraps the text in private-use
+markers (U+E000 path U+E001 text U+E002); ``render_segments`` splits the result into plain
+text (exactly what ``render`` returns, the terminal's text) and segments, so a second
+renderer (the console) can make each marked value a chip that opens its entry.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -15,7 +22,13 @@ from typing import Any
 import jinja2
 
 from cemrs_core.errors import PluginError
+from cemrs_core.explanation import Segment
 from cemrs_core.plugin.descriptors import TemplatePackSpec
+from cemrs_core.plugin.protocols import Renderer
+
+OPEN, MID, CLOSE = "\ue000", "\ue001", "\ue002"
+_MARKERS = re.compile(f"[{OPEN}{MID}{CLOSE}]")
+_MARKED = re.compile(f"{OPEN}([^{OPEN}{MID}{CLOSE}]*){MID}([^{OPEN}{MID}{CLOSE}]*){CLOSE}")
 
 
 def _minutes(seconds: float) -> str:
@@ -33,6 +46,55 @@ def _vector(values: Any) -> str:
 
 
 FILTERS = {"minutes": _minutes, "percent": _percent, "vector": _vector}
+
+
+def d(path: str, text: str) -> str:
+    """A value of D as a template shows it, marked with its entry path (a jinja global).
+
+    Markers inside ``text`` or ``path`` are dropped, so a value marked twice keeps its
+    outer entry and the split never sees an odd marker.
+    """
+    return f"{OPEN}{_unmarked(str(path))}{MID}{_unmarked(str(text))}{CLOSE}"
+
+
+def _unmarked(marked: str) -> str:
+    return _MARKERS.sub("", _MARKED.sub(r"\2", marked))
+
+
+def split_marked(marked: str) -> tuple[str, list[Segment]]:
+    """Plain text (no marker left) and its segments, whose texts joined are that text."""
+    segments: list[Segment] = []
+
+    def plain(part: str) -> None:
+        part = _MARKERS.sub("", part)  # a stray marker never reaches the text
+        if not part:
+            return
+        if segments and segments[-1].entry is None:
+            segments[-1] = Segment(text=segments[-1].text + part)
+        else:
+            segments.append(Segment(text=part))
+
+    at = 0
+    for m in _MARKED.finditer(marked):
+        plain(marked[at:m.start()])
+        path, text = m.group(1), m.group(2)
+        if text and path:
+            segments.append(Segment(text=text, entry=path))
+        else:
+            plain(text)
+        at = m.end()
+    plain(marked[at:])
+    return "".join(s.text for s in segments), segments
+
+
+def render_segments(renderer: Renderer, template: str, **values: Any) -> tuple[str, list[Segment]]:
+    """``renderer.render_segments`` when it has one; else its plain text as one segment."""
+    split = getattr(renderer, "render_segments", None)
+    if callable(split):
+        text, segments = split(template, **values)
+        return str(text), list(segments)
+    text = renderer.render(template, **values)
+    return text, [Segment(text=text)] if text else []
 
 
 class JinjaRenderer:
@@ -63,6 +125,7 @@ class JinjaRenderer:
             autoescape=False,
         )
         self._env.filters.update(FILTERS)
+        self._env.globals["d"] = d
 
     def has(self, template: str) -> bool:
         try:
@@ -72,8 +135,16 @@ class JinjaRenderer:
         return True
 
     def render(self, template: str, **values: Any) -> str:
+        """The plain text: every value marked with ``d()`` as its text alone."""
+        return self.render_segments(template, **values)[0]
+
+    def render_segments(self, template: str, **values: Any) -> tuple[str, list[Segment]]:
+        """The plain text and its segments (``split_marked``) from one render."""
+        return split_marked(self._render_marked(template, **values).rstrip("\n"))
+
+    def _render_marked(self, template: str, **values: Any) -> str:
         try:
-            return self._env.get_template(f"{template}.j2").render(**values).rstrip("\n")
+            return self._env.get_template(f"{template}.j2").render(**values)
         except jinja2.TemplateNotFound as exc:
             missing = _stem(exc.name if isinstance(exc.name, str) else None) or template
             via = f" (included from '{template}')" if missing != template else ""

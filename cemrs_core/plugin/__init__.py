@@ -51,7 +51,7 @@ if TYPE_CHECKING:
     from cemrs_core.contract import check_solution
     from cemrs_core.deadline import Deadline, OutOfTime, PathsTimeout, paths_deadline, time_left
     from cemrs_core.diagnose import diagnose
-    from cemrs_core.diagnosis import Candidate, Diagnosis
+    from cemrs_core.diagnosis import Candidate, Diagnosis, diagnosis_json
     from cemrs_core.domain import NAME_RE, Domain, Map, Robot, RobotType, Task
     from cemrs_core.entries import (
         Entry,
@@ -72,6 +72,7 @@ if TYPE_CHECKING:
         Factor,
         FactorKind,
         Revealed,
+        Segment,
         describe_cause_in,
         relative_change,
         reveal,
@@ -125,6 +126,7 @@ if TYPE_CHECKING:
         Question,
         Renderer,
     )
+    from cemrs_core.render import render_segments
     from cemrs_core.rules import (
         EPS,
         coverage_causes,
@@ -163,6 +165,7 @@ _WHERE: dict[str, str] = {
     "diagnose": "cemrs_core.diagnose",
     "Candidate": "cemrs_core.diagnosis",
     "Diagnosis": "cemrs_core.diagnosis",
+    "diagnosis_json": "cemrs_core.diagnosis",
     "Domain": "cemrs_core.domain",
     "Map": "cemrs_core.domain",
     "NAME_RE": "cemrs_core.domain",
@@ -192,6 +195,8 @@ _WHERE: dict[str, str] = {
     "describe_cause_in": "cemrs_core.explanation",
     "relative_change": "cemrs_core.explanation",
     "reveal": "cemrs_core.explanation",
+    "Segment": "cemrs_core.explanation",
+    "render_segments": "cemrs_core.render",
     "revealed_by_causes": "cemrs_core.explanation",
     "FoilApplication": "cemrs_core.foil",
     "FoilQuestion": "cemrs_core.foil",
@@ -302,8 +307,9 @@ __all__ = [
     "relative_change", "reveal", "revealed_by_causes", "run_operator", "save_scenario",
     "scenario_yaml", "schedule_allocation", "score", "shortfall", "task_entries", "task_order",
     "type_entries", "value_of", "with_value",
-    "Candidate", "Diagnosis", "diagnose",
+    "Candidate", "Diagnosis", "diagnose", "diagnosis_json",
     "Consult", "PlanShape", "changes_plan", "is_format_1", "open_scenario", "parse_ref", "plan_shape",
     "PathsTimeout", "paths_deadline", "time_left", "Deadline", "OutOfTime",
+    "Segment", "render_segments",
     "MAX_COORD", "OutputError", "SearchLimit", "check_target", "load_json", "read_text", "write_atomic",
 ]
