@@ -1,24 +1,28 @@
 """What ``cemrs diagnose`` finds: each change of D tried (``Change``), its effect
-(``Candidate``) and the whole search's result (``Diagnosis``), with the JSON and the template
-values made from it. The search itself is ``cemrs_core.diagnose``."""
+(``Candidate``, with the range of values over which a single change succeeds: a ``Span``)
+and the whole search's result (``Diagnosis``), with the JSON and the template values made
+from it. The search itself is ``cemrs_core.diagnose``."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, Literal
 
-from cemrs_core.entries import Entry
+from cemrs_core.entries import Entry, binary_traits, value_of
 from cemrs_core.solution import Allocation
+from cemrs_core.spans import Span
 
 if TYPE_CHECKING:
     from cemrs_core.domain import Domain
     from cemrs_core.foil import Instead, Order, Why, WhyNot
+    from cemrs_core.solution import Solution
 
     Question = WhyNot | Why | Instead | Order
 
 Mode = Literal["foil", "feasibility"]
+TIMING_SUFFIX = "_seconds"  # stats left out with --no-timings
 ZERO_SIZE = math.log(2)  # a flip weighs as much as halving or doubling a value
 SHOWN = 3  # best successes a text shows (``Diagnosis.shown``: what a reader learns of D)
 
@@ -54,10 +58,22 @@ class Candidate:
     success: bool
     shortfalls: int = 0  # coverage deficits of A' under D'
     chosen: bool | None = None
+    span: Span | None = None  # a single change: the values of its entry that succeed, ``new`` one inside
+    keeps: bool | None = None  # plan(D') does what every question asks (None: not asked)
+    answers: int | None = None  # the session's questions this change explains (``explains``; None: not counted)
+    answered: tuple[int, ...] = ()  # which of ``Diagnosis.also`` win under D' too (their indices)
 
     @property
     def size(self) -> float:
         return math.fsum(c.size for c in self.changes)
+
+    @property
+    def least(self) -> float:
+        """The size of the smallest change that succeeds: a span's near end, else ``size``."""
+        if self.span is None:
+            return self.size
+        ch = self.changes[0]
+        return Change(ch.entry, ch.old, self.span.near).size
 
     @property
     def relative_difference(self) -> float | None:
@@ -75,7 +91,22 @@ class Candidate:
         return {"changes": [c.to_json() for c in self.changes], "size": self.size, "feasible": self.feasible,
                 "foil_makespan": self.foil_makespan, "system_makespan": self.system_makespan,
                 "relative_difference": self.relative_difference, "shortfalls": self.shortfalls,
-                "success": self.success, "chosen": self.chosen}
+                "success": self.success, "chosen": self.chosen, "keeps": self.keeps,
+                "range": self.span.to_json() if self.span is not None else None,
+                "answers": self.answers, "answered": list(self.answered)}
+
+
+@dataclass(frozen=True)
+class AlsoFoil:
+    """An earlier foil of the operator's session: ``used`` when a change of D could make it win
+    (it asks something of S and does not win already), else ``note`` says why not."""
+
+    questions: tuple[Question, ...]
+    used: bool
+    note: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"foil": [q.model_dump(mode="json") for q in self.questions], "used": self.used, "note": self.note}
 
 
 @dataclass
@@ -95,6 +126,7 @@ class Diagnosis:
     plans: int = 0
     exhausted: bool = False
     stats: dict[str, Any] = field(default_factory=dict)
+    also: list[AlsoFoil] = field(default_factory=list)
 
     @property
     def already(self) -> bool:
@@ -125,6 +157,7 @@ class Diagnosis:
             "already": self.already,
             "base": self.base.to_json(),
             "candidates": [c.to_json() for c in self.candidates],
+            "also": [a.to_json() for a in self.also],
             "budget": {"limit": self.budget, "used": self.completes + self.plans, "completes": self.completes,
                        "plans": self.plans, "checks": self.checks, "exhausted": self.exhausted},
         }
@@ -134,10 +167,11 @@ class Diagnosis:
         singles = [c for c in self.candidates if len(c.changes) == 1]
         data = self.to_json()
         return {**data, "questions": data["foil"], "traits": list(domain.traits),
+                "binary": sorted(binary_traits(domain)),
                 "best": [c.to_json() for c in self.best], "shown": [c.to_json() for c in self.shown],
                 "single_success": any(c.success for c in singles), "tried": len(singles),
-                "pairs_tried": len(self.candidates) - len(singles)}
-
+                "pairs_tried": len(self.candidates) - len(singles),
+                "asked": len(self.questions) + sum(len(a.questions) for a in self.also if a.used)}
 
 
 def distinct(candidates: Sequence[Candidate]) -> list[Candidate]:
@@ -152,3 +186,53 @@ def distinct(candidates: Sequence[Candidate]) -> list[Candidate]:
     return out
 
 
+def merged(tried: list[Candidate]) -> list[Candidate]:
+    """Each change tried once, and each success of one value inside a range with that range
+    (it ranks by the range's near end, after the value offered in it)."""
+    out: dict[tuple[Change, ...], Candidate] = {}
+    for c in tried:
+        if c.changes not in out or c.span is not None:
+            out[c.changes] = c
+    spans = [(c.changes[0].entry, c.span) for c in out.values() if c.span is not None]
+    for key, c in out.items():
+        if c.success and c.span is None and len(c.changes) == 1:
+            inside = [s for e, s in spans if e == c.changes[0].entry and s.contains(c.changes[0].new)]
+            if inside:
+                out[key] = replace(c, span=inside[0])
+    return list(out.values())
+
+
+def explains(question: Question, changes: Sequence[Change], domain: Domain) -> bool:
+    """Whether a change that makes ``question``'s foil win explains it: it changes a value of
+    what the question names, its task's requirement, the speed of a robot's type it names, or
+    a trait of that type that its task requires (a slower fire truck explains "why is
+    firetruck1 on B1?", a slower dump truck does not, nor a fire truck's stretcher when B1
+    needs none)."""
+    tasks = {question.first, question.second} if question.kind == "order" else {question.task}
+    robots = {question.replaced, question.by} if question.kind == "instead" else \
+        set() if question.kind == "order" else {question.robot}
+    types = {domain.robot(r).type for r in robots}
+
+    def bears(ch: Change) -> bool:
+        if ch.entry.kind == "requirement":
+            return ch.entry.owner in tasks
+        if ch.entry.owner not in types:
+            return False
+        return ch.entry.kind == "speed" or any(
+            value_of(domain, Entry("requirement", t, ch.entry.trait)) > 0 for t in tasks)
+
+    return any(bears(ch) for ch in changes)
+
+
+def diagnosis_json(scenario: str, planner: str, system: Solution, d: Diagnosis, text: str | None,
+                   no_timings: bool, segments: Sequence[Any] = ()) -> dict[str, Any]:
+    """The diagnose object of docs/reference/json.md (``cemrs diagnose --format json``, and the
+    console's diagnosis); stats: S's planner stats, then the search's. ``segments``: the text
+    with the values of D it shows marked (``cemrs_core.render.d``), as ``Segment``s or dicts."""
+    stats = {**system.stats, **d.stats}
+    if no_timings:
+        stats = {k: v for k, v in stats.items() if not k.endswith(TIMING_SUFFIX)}
+    data = d.to_json()
+    marked = [s if isinstance(s, dict) else s.to_json() for s in segments]
+    return {"scenario": scenario, "planner": planner, "mode": data.pop("mode"), "foil": data.pop("foil"),
+            "system": system.to_json(), **data, "text": text, "segments": marked, "stats": stats}

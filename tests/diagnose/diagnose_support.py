@@ -97,10 +97,11 @@ def short_form(q: Question) -> str:
 
 @cache
 def diagnosed(name: str) -> Diagnosis:
-    """The diagnosis of the foil expecting the true plan (no plan(D') checks: they are slow)."""
+    """The diagnosis of the foil expecting the true plan, as ``cemrs diagnose`` makes it by
+    default: the best few asked of plan(D') (whether the planner would choose the foil)."""
     work, s = system(name)
     questions = expecting_the_true_plan(s) if s.feasible else []
-    return diagnose(work, corrupted(name), s, questions, checks=0)
+    return diagnose(work, corrupted(name), s, questions)
 
 
 def write(name: str, folder: Path) -> Path:

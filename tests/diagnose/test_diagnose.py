@@ -47,16 +47,18 @@ def single(c: Candidate) -> tuple[str, float, float]:
 def test_a_halved_speed_is_raised_back_first() -> None:
     d = diagnosed("speed")
     entry, old, new = single(first(d))
-    # the smallest raise that makes the expected plan no longer than S, to 1 %: at most the true 7 m/s
+    # a round raise inside the range that makes the expected plan no longer than S: at most the true 7 m/s
     assert (entry, old) == (FIRETRUCK_SPEED.path, 3.5) and 3.5 < new <= 7.0
     best = first(d)
     assert best.feasible and best.foil_makespan is not None and best.system_makespan is not None
-    assert best.foil_makespan <= best.system_makespan + 1e-6 and best.chosen is None  # not checked
-    # the true value itself succeeds too; the bisected raise is the smallest successful one
+    assert best.foil_makespan <= best.system_makespan + 1e-6 and best.chosen is True  # the planner checked it
+    # the range runs from the smallest successful raise (bisected to 1 %) up past the true value
     restored = [c for c in d.successes if len(c.changes) == 1 and c.changes[0].entry == FIRETRUCK_SPEED
                 and c.changes[0].new > 3.5]
     assert any(c.changes[0].new == 7.0 for c in restored)
-    assert min(c.changes[0].new for c in restored) == new
+    assert best.span is not None and best.span.high is None and best.span.contains(7.0) and best.span.contains(new)
+    assert best.span.low == min(c.changes[0].new for c in restored) and new == round(new, 1)
+    assert not best.span.contains(best.span.low * 0.99)  # just below it the foil loses
 
 
 def test_a_missing_trait_is_given_back_first() -> None:
@@ -121,7 +123,7 @@ def _comparable(d: Diagnosis) -> dict[str, Any]:
 
 def test_the_same_input_gives_the_same_diagnosis() -> None:
     work, s = system("speed")
-    again = diagnose(fresh_session(), corrupted("speed"), s, expecting_the_true_plan(s), checks=0)
+    again = diagnose(fresh_session(), corrupted("speed"), s, expecting_the_true_plan(s))
     assert _comparable(again) == _comparable(diagnosed("speed"))
 
 
@@ -159,7 +161,8 @@ def test_a_budget_too_small_to_compare_the_foil_with_S_is_an_error() -> None:
 
 def test_a_whole_search_stays_within_the_default_budget_and_counts_every_call() -> None:
     d = diagnosed("speed")
-    assert not d.exhausted and 0 < d.completes < d.budget and d.plans == 0
+    assert not d.exhausted and 0 < d.completes < d.budget and 0 < d.plans <= d.checks
+    assert d.completes + d.plans <= d.budget and d.plans == sum(c.chosen is not None for c in d.candidates)
     assert d.stats["bisection_steps"] > 0 and d.stats["singles"] > 40
 
 

@@ -21,8 +21,8 @@ def speed_runs(tmp_path_factory: pytest.TempPathFactory) -> tuple[str, dict[str,
     """The text and the JSON of one diagnosis: sar-1 with the fire trucks at half speed."""
     path = write("speed", tmp_path_factory.mktemp("diagnose"))
     foils = [a for q in expecting_the_true_plan(system("speed")[1]) for a in ("--foil", short_form(q))]
-    text = run_cli("diagnose", str(path), *foils, "--checks", "0")
-    data = run_cli("diagnose", str(path), *foils, "--checks", "0", "--format", "json", "--no-timings")
+    text = run_cli("diagnose", str(path), *foils)
+    data = run_cli("diagnose", str(path), *foils, "--format", "json", "--no-timings")
     assert text.returncode == 0 and data.returncode == 0, text.stderr + data.stderr
     return text.stdout, json.loads(data.stdout)
 
@@ -33,10 +33,16 @@ def test_the_text_asks_the_questions_then_names_the_speed_that_would_make_the_fo
     lines = text.splitlines()
     questions = expecting_the_true_plan(system("speed")[1])
     assert lines[:len(questions)] == [f"Q: {q.question()}" for q in questions]
-    new = diagnosed("speed").best[0].changes[0].new
-    assert re.fullmatch(rf"If firetruck's speed were {new:.3g} m/s rather than 3\.5 m/s, your plan would "
-                        r"(be \d+% shorter than|take as long as) the system's\.", lines[len(questions)])
-    assert len([line for line in lines if line.startswith("If ")]) <= 3
+    best = diagnosed("speed").best[0]
+    assert best.span is not None
+    low = best.span.to_json()["low_shown"]
+    # a range, rounded inwards, then what the planner does at a round value inside it; no entry path
+    assert lines[len(questions)] == (
+        f"1. If firetruck's speed were at least {low:g} m/s instead of 3.5 m/s, your plan would take no longer "
+        f"than the system's; at {best.changes[0].new:g} m/s the planner would choose your plan. "
+        f"It explains {best.answers} of your {len(questions)} questions.")
+    assert len([line for line in lines if re.match(r"\d\. If ", line)]) <= 3
+    assert "robot_types." not in text and "--format" not in text
 
 
 def test_the_json_lists_every_candidate_with_its_effect_as_the_library_finds_them(
@@ -45,7 +51,7 @@ def test_the_json_lists_every_candidate_with_its_effect_as_the_library_finds_the
     expected = diagnosed("speed").to_json()
     assert (data["mode"], data["already"]) == ("foil", False)
     assert data["candidates"] == expected["candidates"] and data["base"] == expected["base"]
-    assert data["budget"] == expected["budget"] and data["budget"]["checks"] == 0
+    assert data["budget"] == expected["budget"] and data["budget"]["checks"] == 6
     assert data["foil"] == [q.model_dump(mode="json") for q in expecting_the_true_plan(system("speed")[1])]
     assert data["system"]["feasible"] and data["foil_allocation"] == expected["foil_allocation"]
     assert text.endswith(data["text"] + "\n") and not data["text"].startswith("Q:")
@@ -60,8 +66,9 @@ def test_the_json_reference_documents_every_key_diagnose_prints(speed_runs: tupl
     documented = " ".join(row.split("|")[1] + row.split("|")[4] for row in section.splitlines()
                           if row.startswith("|") and row.count("|") > 4)
     candidate = data["candidates"][0]
-    keys = [*data, *candidate, *candidate["changes"][0], *data["budget"],
-            "singles", "pairs", "bisection_steps", "evaluated", "diagnose_seconds"]
+    spanned = next(c for c in data["candidates"] if c["range"] is not None)
+    keys = [*data, *candidate, *candidate["changes"][0], *data["budget"], *spanned["range"],
+            "singles", "pairs", "bisection_steps", "range_steps", "evaluated", "diagnose_seconds"]
     missing = sorted({k for k in keys if f"`{k}`" not in documented})
     assert not missing, f"diagnose prints {missing}, docs/reference/json.md does not document them"
 
@@ -73,15 +80,15 @@ def _words(d: Diagnosis, domain: Domain, pack_dir: Path | None = None) -> str:
 def test_the_english_pack_words_pairs_and_an_infeasible_system_plan() -> None:
     pair = _words(diagnosed("two"), corrupted("two")).splitlines()
     assert pair[0].startswith("No single change of D makes your plan feasible and no longer than the system's (")
-    assert re.fullmatch(r"If D1's stretcher requirement were 0 rather than 1 and H1's forklift requirement were 0 "
-                        r"rather than 1, your plan would be \d+% shorter than the system's\.", pair[1])
+    assert pair[1] == ("1. If D1 did not need a stretcher and H1 did not need a forklift, the planner would choose "
+                       "your plan. It explains 4 of your 10 questions.")
     infeasible = diagnosed("infeasible")
     lines = _words(infeasible, corrupted("infeasible")).splitlines()
     assert lines[0] == "The system's plan is infeasible."
     minutes = {c.changes[0].entry.path: f"{c.system_makespan / 60:.2f}" for c in infeasible.best
                if c.system_makespan is not None}
-    assert (f"If D1's stretcher requirement were 1 rather than 3, the planner would find a plan of "
-            f"{minutes['tasks.D1.requires.stretcher']} minutes.") in lines
+    assert (f"3. If D1's stretcher requirement were at most 1 instead of 3, a plan would exist; at 1 the planner "
+            f"would find one of {minutes['tasks.D1.requires.stretcher']} minutes.") in lines
 
 
 def test_a_foil_already_no_longer_than_S_needs_no_change() -> None:
@@ -94,13 +101,17 @@ def test_a_foil_already_no_longer_than_S_needs_no_change() -> None:
 
 def test_the_german_example_words_the_same_diagnoses_in_german() -> None:
     speed = _words(diagnosed("speed"), corrupted("speed"), DE_TEMPLATES).splitlines()
-    new = f"{diagnosed('speed').best[0].changes[0].new:.3g}"
-    assert speed[0].startswith(f"Wäre die Geschwindigkeit von firetruck {new.replace('.', ',')} m/s statt 3,5 m/s, ")
+    best = diagnosed("speed").best[0]
+    assert best.span is not None
+    low = f"{best.span.to_json()['low_shown']:g}".replace(".", ",")
+    assert speed[0] == (f"1. Wäre die Geschwindigkeit von firetruck mindestens {low} m/s statt 3,5 m/s, dauerte Ihr "
+                        f"Plan nicht länger als der des Systems; bei {best.changes[0].new:g} m/s würde der Planer "
+                        f"Ihren Plan wählen. Die Änderung erklärt {best.answers} Ihrer 5 Fragen.".replace("5.8", "5,8"))
     assert "your plan" not in "\n".join(speed)
     infeasible = _words(diagnosed("infeasible"), corrupted("infeasible"), DE_TEMPLATES).splitlines()
     assert infeasible[0] == "Der Plan des Systems ist nicht ausführbar."
-    assert any(line.startswith("Wäre der Bedarf von D1 an stretcher 1 statt 3, fände der Planer einen Plan von ")
-               for line in infeasible)
+    assert any(line.startswith("3. Wäre der Bedarf von D1 an stretcher höchstens 1 statt 3, gäbe es einen Plan; "
+                               "bei 1 fände der Planer einen von ") for line in infeasible)
 
 
 def test_an_unknown_name_is_one_line_before_anything_is_planned() -> None:

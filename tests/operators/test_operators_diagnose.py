@@ -17,7 +17,7 @@ def test_with_cmaoe_a_quiet_answer_is_followed_by_a_diagnosis_that_finds_the_tra
     assert NO_FORKLIFT.path in [r["entry"] for r in result.log[2]["revealed"]]
     assert result.score.remaining == 0 and result.score.extraneous == 0 and result.foils == 2
     assert len(result.diagnoses) == 1 and not result.answers[0].revealed
-    assert "dumptruck's forklift were 1 rather than 0" in result.diagnoses[0].text
+    assert "If dumptruck had a forklift, " in result.diagnoses[0].text
 
 
 def test_off_by_default_so_a_study_compares_explainers_alone() -> None:
