@@ -18,7 +18,7 @@ from cemrs_console.app import create_app
 from cemrs_console.config import Choices, ConsoleConfig
 from cemrs_console.server import Background
 from cemrs_core.cli.main import main
-from cemrs_core.plugin import Plugins
+from cemrs_core.plugin import Domain, Plugins, save_scenario
 
 with warnings.catch_warnings():  # Starlette asks for httpx2; httpx is what FastAPI's TestClient documents
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient` is deprecated")
@@ -63,6 +63,28 @@ def corrupt(folder: Path, name: str = "wrong.yaml", base: str = "sar-1", errors:
     except SystemExit as exc:
         assert exc.code in (0, None), f"cemrs {' '.join(args)} exited {exc.code}"
     return out
+
+
+# Coverage-only, first-goal ITAGS: on crane.yaml it takes the one slow crane that covers the
+# lift, where two fast vans together are much quicker (as in tests/explain/test_explain_cases.py)
+WEAK = {"w_apr": "1", "w_nsq": "0", "goal_nodes": "0", "improve_seconds": "0"}
+BETTER = ["crane1 -/-> L1", "van1 -> L1", "van2 -> L1"]  # the foil WEAK's plan is worse than
+
+
+def crane_scenario(folder: Path) -> Path:
+    """crane.yaml: one lift that a slow crane covers alone and two fast vans together."""
+    path = folder / "crane.yaml"
+    save_scenario(Domain.model_validate({
+        "name": "crane", "traits": ["capacity"], "map": {"bounds": [0, 0, 1000, 1000]},
+        "robot_types": {"crane": {"speed": 1, "traits": {"capacity": 10}},
+                        "van": {"speed": 10, "traits": {"capacity": 5}}},
+        "robots": [{"name": "crane1", "type": "crane", "start": [0, 0]},
+                   {"name": "van1", "type": "van", "start": [10, 0]},
+                   {"name": "van2", "type": "van", "start": [20, 0]}],
+        "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
+                   "requires": {"capacity": 10}}],
+    }), path)
+    return path
 
 
 @dataclass(frozen=True)

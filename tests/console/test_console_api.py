@@ -54,7 +54,9 @@ def test_a_foil_answer_is_exactly_what_cemrs_explain_prints(tmp_path: Path,
     assert r.status_code == 200 and r.headers["content-type"] == "application/json"
     args = [a for f in foil for a in ("--foil", f)]
     same_but_counters(r.json(), cli_json(capsys, "explain", "sar-1", *args))
-    assert "dumptruck([5000, 0, 0, 1])" in r.json()["text"]
+    text = r.json()["text"]  # traits by name and amount, each coalition's sum, never a bare vector
+    assert "D1 needs capacity 1150, an arm and a forklift." in text and "together capacity 7500." in text
+    assert "[5000, 0, 0, 1]" not in text
 
 
 def test_the_chosen_explainer_pack_and_z_answer(make_client: Any) -> None:
@@ -67,7 +69,7 @@ def test_the_chosen_explainer_pack_and_z_answer(make_client: Any) -> None:
     assert state["choices"]["explainer"] == "cmaoe" and not state["stale"]  # S needs no new plan for that
     answer = c.post(f"/api/sessions/{sid}/foils", json={"foil": ["D3: dumptruck1 => ambulance1"]}).json()
     assert answer["explainer"] == "cmaoe" and answer["threshold"] == 0.3
-    assert "described by the table" in answer["text"]
+    assert "Where each robot's tasks took less (Decrease) or more (Increase) time:" in answer["text"]
 
 
 def test_questions_read_in_either_form(make_client: Any) -> None:

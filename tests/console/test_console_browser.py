@@ -4,6 +4,7 @@ the Gantt chart are drawn; the keyboard alone is enough; it fits 1280x800."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from typing import Any
 
@@ -43,7 +44,7 @@ def test_an_operator_asks_a_foil_by_clicking_and_reads_the_answer(ui: ConsolePag
     page = ui.page
     assert "sar-1" in page.inner_text("#s-side") and "makespan 40.4 min" in page.inner_text("#makespan")
     text = ui.ask_by_clicking([("D1", "dumptruck1"), ("D1", "ambulance1"), ("D1", "firetruck1")])
-    assert "dumptruck([5000, 0, 0, 1])" in text and "User's solution takes" in text
+    assert "D1 needs capacity 1150" in text and "dumptruck1" in text  # traits by name, not a vector
     assert page.locator("#map-f .route").count() >= 3  # S' drawn along its routes, beside S
     assert page.locator('#gantt-f rect.bar.work[data-task="D1"]').count() == 2  # dumptruck1 and ambulance1
     assert page.locator('#gantt-s rect.bar.work[data-task="D1"]').count() == 1  # firetruck1 alone in S
@@ -91,10 +92,10 @@ def test_hovering_shows_a_tasks_requirements_and_a_robots_type(ui: ConsolePage) 
     page.hover('#map-s .task[data-task="D1"] circle')
     tip = page.locator("#tooltip")
     ui.expect(tip).to_be_visible()
-    assert "requires [1150, 0, 1, 1]" in tip.inner_text()
+    assert "requires: capacity 1150, arm 1, forklift 1" in tip.inner_text()  # the tables' names, no vector
     page.hover('#map-s .robot[data-robot="ambulance1"] polygon')
     ui.expect(tip).to_contain_text("speed 8 m/s")
-    assert "traits [2500, 1, 1, 0]" in tip.inner_text()
+    assert "traits: capacity 2500, stretcher 1, arm 1" in tip.inner_text()
 
 
 def test_the_keyboard_alone_asks_and_corrects(ui: ConsolePage) -> None:
@@ -151,12 +152,17 @@ def test_diagnose_shows_the_values_to_check_and_sets_one(browser: Any, live: Liv
     page.click("#diagnose")
     box = page.locator("#diagnosis")
     ui.expect(box).to_contain_text("Diagnosis of ambulance1 -> B1; firetruck2 -/-> B1", timeout=120_000)
-    setter = box.locator("button", has=page.locator("text=Set")).first
-    entry = box.locator("li code").first.inner_text()
+    setter = box.locator("button.set").first
+    entry = setter.get_attribute("data-entry") or ""
+    # named for a screen reader and the eye: what it sets and to what, never an entry path
+    name = setter.inner_text()
+    assert re.fullmatch(r"Set \w+ [\w ]+ to [\d.]+( m/s)?", name) and "." not in name.split(" to ")[0], name
+    assert setter.get_attribute("data-revision") not in (None, "")  # what the page compares with D's revision
     setter.click()
     ui.expect(page.locator("#stale")).to_be_visible()
     ui.show_tab("edits")
-    assert entry in page.inner_text("#pane-edits")
+    log = page.inner_text("#pane-edits")  # the log names the value in words: "B1 stretcher requirement 0 → 1"
+    assert entry.split(".")[1] in log and "→" in log and page.locator("#pane-edits li").count() == 1
     assert ui.errors == []
     page.close()
 

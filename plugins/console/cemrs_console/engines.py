@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import Any, Protocol
 
 from cemrs_console.config import Choices, ConsoleConfig
+from cemrs_console.revisions import domain_key
 from cemrs_core.plugin import (
     CemrsError,
     Diagnosis,
@@ -24,8 +25,10 @@ from cemrs_core.plugin import (
     Planner,
     Plugins,
     Question,
+    Segment,
     Solution,
     diagnose,
+    render_segments,
 )
 
 KEEP = 8  # sessions kept warm; each differs in planner, explainer, pack, Z or seed
@@ -86,8 +89,7 @@ class Engines:
     def plan(self, choices: Choices, domain: Domain) -> Solution:
         """S for D. A planner gives the same plan for the same D and seed (the CLI's promise),
         so sessions on one scenario, and an undo back to a D planned before, share it."""
-        grid = domain.map.occupancy  # a grid is dumped as its file's name: its cells name it here
-        key = (choices.planner, choices.seed, domain.model_dump_json() + (grid.digest if grid is not None else ""))
+        key = (choices.planner, choices.seed, domain_key(domain))
         with self.lock:
             found = self._plans.get(key)
             if found is None:
@@ -103,17 +105,18 @@ class Engines:
             return self.engine(choices).explain(domain, system, questions)
 
     def diagnose(self, choices: Choices, domain: Domain, system: Solution, questions: Sequence[Question],
-                 budget: int) -> tuple[Diagnosis, str | None]:
-        """The core's diagnosis with this session's planner, and its text in the session's pack
-        (None when the pack has no ``diagnosis`` template)."""
+                 budget: int, also: Sequence[Sequence[Question]] = ()) -> tuple[Diagnosis, str | None, list[Segment]]:
+        """The core's diagnosis with this session's planner (``also``: the session's other foils),
+        and its text in the session's pack with the values of D marked (None and no segments
+        when the pack has no ``diagnosis`` template)."""
         with self.lock:
             session = self._session(choices)
-            result = diagnose(session, domain, system, questions, budget=budget)
+            result = diagnose(session, domain, system, questions, budget=budget, also=also)
             try:
-                text = session.context.renderer.render("diagnosis", **result.values(domain))
+                text, segments = render_segments(session.context.renderer, "diagnosis", **result.values(domain))
             except CemrsError:
-                text = None
-            return result, text
+                return result, None, []
+            return result, text, segments
 
     def question_lines(self, choices: Choices, questions: Sequence[Question]) -> str:
         """The questions in the pack's words (the CLI's ``Q: ...`` lines)."""

@@ -1,7 +1,7 @@
 """Every session's foils, answers and edits, in one embedded SQLite database (WAL mode).
 
 A session is a row of ``sessions`` (the scenario as it was loaded, with its truth block,
-and the choices it started with) and the ordered rows of ``events``: each plan, edit,
+and the choices it started with) and the ordered rows of ``events``: each plan (or adopted S'), edit,
 undo, redo, foil with its answer, choice, assessment and save, with its time. Nothing
 else is kept: a session's state is its events replayed, so a restarted server reopens
 it exactly where it was, and the study's log is the same rows.
@@ -39,7 +39,7 @@ CREATE TABLE IF NOT EXISTS events (
     session TEXT NOT NULL REFERENCES sessions(id),
     seq INTEGER NOT NULL,       -- 1, 2, ... within the session
     at REAL NOT NULL,
-    kind TEXT NOT NULL,         -- plan, edit, undo, redo, foil, choices, assess, verdict, save, diagnose
+    kind TEXT NOT NULL,         -- plan, edit, undo, redo, foil, choices, assess, verdict, save, diagnose, adopt
     data TEXT NOT NULL,         -- JSON
     PRIMARY KEY (session, seq)
 );

@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import json
 import threading
-from dataclasses import dataclass
 from typing import Any
 
 from cemrs_console.config import Choices
 from cemrs_console.engines import Engines
-from cemrs_console.errors import Conflict, ConsoleError, one_line
+from cemrs_console.errors import Conflict, ConsoleError, NotFound, one_line
+from cemrs_console.revisions import EditMade, Kept, Revisions, solution_id
 from cemrs_console.scenarios import Scenarios
 from cemrs_console.store import Event, SessionRow, Store
 from cemrs_core.plugin import (
@@ -30,6 +30,7 @@ from cemrs_core.plugin import (
     Truth,
     Why,
     WhyNot,
+    diagnosis_json,
     explain_json,
     parse_entry,
     parse_foil,
@@ -39,17 +40,6 @@ from cemrs_core.plugin import (
 )
 
 ASSESS_FIRST = "answer 'Does this plan look correct?' first"
-
-
-@dataclass(frozen=True)
-class EditMade:
-    entry: str
-    before: float
-    after: float
-    at: float
-
-    def to_json(self) -> dict[str, Any]:
-        return {"entry": self.entry, "before": self.before, "after": self.after, "at": self.at}
 
 
 def short(q: Question) -> str:
@@ -89,6 +79,10 @@ class Workspace:
         self.saved_to: set[str] = set()
         self.diagnosis: dict[str, Any] | None = None
         self.version = 0
+        self.revisions = Revisions()
+        self.revision = self.revisions.number(domain)  # of D as it is now; 0 as loaded
+        self.solution_id: str | None = None  # of S as it is now
+        self.adopted: int | None = None  # S is the S' of this answer (its event number, n in the history)
 
     @property
     def id(self) -> str:
@@ -116,10 +110,9 @@ class Workspace:
     def _apply(self, event: Event) -> None:
         d = event.data
         kind = event.kind
-        if kind == "plan":
-            self.system = Solution.model_validate({**d["solution"], "stats": d.get("stats", {})})
-            self.planned_for = self.domain
-            self.planned_with = (d["planner"], int(d.get("seed", 0)))
+        if kind in ("plan", "adopt"):
+            solution = Solution.model_validate({**d["solution"], "stats": d.get("stats", {})})
+            self._set_plan(Kept(solution, d["planner"], int(d.get("seed", 0)), d.get("answer")))
         elif kind in ("edit", "undo", "redo"):
             made = EditMade(d["entry"], float(d["before"]), float(d["after"]), event.at)
             entry = parse_entry(made.entry, self.domain)
@@ -132,10 +125,15 @@ class Workspace:
                 self.undone.append(self.done.pop())
             else:
                 self.done.append(self.undone.pop())
+            self.revision = self.revisions.number(self.domain)
+            self._restore()
         elif kind == "foil":
-            self.history.append({"n": event.seq, "at": event.at, **{k: v for k, v in d.items() if k != "answer"}})
+            # asked on a current S only: the revision and plan now are the ones it was computed on
+            self.history.append({"n": event.seq, "at": event.at, "revision": self.revision,
+                                 "solution": self.solution_id, **{k: v for k, v in d.items() if k != "answer"}})
         elif kind == "choices":
             self.choices = Choices.of(d)
+            self._restore()
         elif kind == "assess":
             self.assessed = bool(d["looks_correct"])
         elif kind == "verdict":
@@ -143,8 +141,23 @@ class Workspace:
         elif kind == "save":
             self.saved_to.add(d["path"])
         elif kind == "diagnose":
-            self.diagnosis = {"n": event.seq, "at": event.at, **d}
+            self.diagnosis = {"n": event.seq, "at": event.at, "revision": self.revision, "solution": self.solution_id,
+                              **d}
         self.version = event.seq
+
+    def _set_plan(self, kept: Kept) -> None:
+        self.system = kept.solution
+        self.planned_for = self.domain
+        self.planned_with = (kept.planner, kept.seed)
+        self.adopted = kept.adopted
+        self.solution_id = solution_id(kept.solution)
+        self.revisions.keep(self.revision, kept)
+
+    def _restore(self) -> None:
+        """Back at a D already planned with the session's planner and seed: its S again, no replan."""
+        kept = self.revisions.planned(self.revision, self.choices.planner, self.choices.seed)
+        if kept is not None:
+            self._set_plan(kept)
 
     def _record(self, kind: str, data: dict[str, Any], text: str | None = None) -> Event:
         event = self.store.append(self.id, kind, data, text)
@@ -178,7 +191,7 @@ class Workspace:
     def plan_doc(self, no_timings: bool = False) -> dict[str, Any]:
         """S as ``cemrs plan --format json`` prints it."""
         assert self.system is not None and self.planned_with is not None and self.planned_for is not None
-        return plan_json(self.row.scenario, self.planned_with[0], self.system, no_timings, self.planned_for)
+        return plan_json(self.row.scenario, self.system_planner, self.system, no_timings, self.planned_for)
 
     # --- foils --------------------------------------------------------------------
     def parse(self, text: str) -> Question:
@@ -215,7 +228,12 @@ class Workspace:
 
     @property
     def system_planner(self) -> str:
-        return self.planned_with[0] if self.planned_with else self.choices.planner
+        """Who made S, as the JSON's ``planner`` names it: an adopted S' says so."""
+        name = self.planned_with[0] if self.planned_with else self.choices.planner
+        if self.adopted is None:
+            return name
+        number = next(i + 1 for i, h in enumerate(self.history) if h["n"] == self.adopted)
+        return f"{name} (S′ of answer {number} adopted)"
 
     def _summary(self, e: Explanation) -> dict[str, Any]:
         """What the history shows of an answer without loading it whole."""
@@ -235,6 +253,26 @@ class Workspace:
             return None
         answer: dict[str, Any] = event.data["answer"]
         return answer
+
+    def adopt(self, n: int) -> None:
+        """Make the S' of answer ``n`` the session's S: only an S' the answer found better than
+        the S it was computed on, while D and S are still those (the planner missed it)."""
+        with self.lock:
+            self._working()
+            if self.study:
+                raise Conflict("a study session keeps the planner's plan S: the study compares explanations")
+            at = next((i for i, h in enumerate(self.history) if h["n"] == n), None)
+            doc = self.answer(n)
+            if at is None or doc is None:
+                raise NotFound(f"session '{self.id}' has no answer {n}")
+            item = self.history[at]
+            if item["revision"] != self.revision or item["solution"] != self.solution_id or self.stale:
+                raise Conflict(f"answer {at + 1} was computed for another D or S; ask again before adopting its S′")
+            if not (doc.get("details") or {}).get("better_than_system") or not doc["feasible"]:
+                raise Conflict(f"answer {at + 1} does not find S′ better than S; only a better S′ is adopted")
+            assert self.planned_with is not None
+            self._record("adopt", {"answer": n, "planner": self.planned_with[0],
+                                   "seed": self.planned_with[1], "solution": doc["foil_solution"]})
 
     # --- repairing D, one value at a time ---------------------------------------------
     def edit(self, path: str, value: float) -> None:
@@ -334,8 +372,10 @@ class Workspace:
     # --- the core's diagnosis ---------------------------------------------------------
     def diagnose(self, texts: list[str], budget: int) -> dict[str, Any]:
         """Which values of D would make the foil win (for an infeasible S: make D feasible),
-        as ``cemrs diagnose --format json`` gives it. Not in study mode: the paper's operators
-        had no such help, and a study compares explanations."""
+        as ``cemrs diagnose --format json`` gives it, with every other foil asked in this
+        session as ``--also-foil`` (a change that answers more of them ranks first), and the
+        revision of D and the plan S it was computed on. Not in study mode: the paper's
+        operators had no such help, and a study compares explanations."""
         with self.lock:
             self._open()
             if self.study:
@@ -343,14 +383,20 @@ class Workspace:
             questions = [self.parse(t) for t in texts]
             if self.stale or self.system is None:
                 raise Conflict("D or the planner changed since S was planned; replan before a diagnosis")
+            asked = [short(q) for q in questions]
+            earlier: list[list[str]] = []
+            for item in self.history:  # each foil once, the one diagnosed left out
+                foil = list(item.get("foil") or [])
+                if foil and not item.get("error") and foil != asked and foil not in earlier:
+                    earlier.append(foil)
+            also = [[self.parse(t) for t in foil] for foil in earlier]
             try:
-                result, text = self.engines.diagnose(self.choices, self.domain, self.system, questions, budget)
+                result, text, segments = self.engines.diagnose(self.choices, self.domain, self.system, questions,
+                                                               budget, also)
             except CemrsError as exc:
                 raise ConsoleError(one_line(exc)) from None
-            data = result.to_json()
-            doc = {"scenario": self.row.scenario, "planner": self.system_planner, "mode": data.pop("mode"),
-                   "foil": data.pop("foil"), "system": self.system.to_json(), **data, "text": text,
-                   "stats": {**self.system.stats, **result.stats}}
-            self._record("diagnose", {"asked": [short(q) for q in questions], "mode": doc["mode"], "text": text,
-                                      "best": [c.to_json() for c in result.best]})
-            return doc
+            doc = diagnosis_json(self.row.scenario, self.system_planner, self.system, result, text, False, segments)
+            basis = {"revision": self.revision, "solution": self.solution_id}
+            self._record("diagnose", {"asked": asked, "mode": doc["mode"], "text": text, "segments": doc["segments"],
+                                      "best": [c.to_json() for c in result.best], **basis})
+            return {**doc, **basis}

@@ -39,6 +39,10 @@ class FoilIn(_In):
                             examples=[["ambulance1 -> D1", "firetruck1 -/-> D1"]], max_length=50)
 
 
+class AdoptIn(_In):
+    answer: int = Field(ge=0, le=2**63 - 1, description="The answer's event number (`n` in the history).")
+
+
 class DiagnoseIn(_In):
     foil: list[str] = Field(default_factory=list, max_length=50,
                             description="The foil whose win is sought (none needed when S is infeasible).")
@@ -91,6 +95,11 @@ class SessionState(BaseModel):
     plan: dict[str, Any] | None = Field(description="S, exactly as `cemrs plan --format json` prints it.")
     causes: list[str] = Field(description="Why S is infeasible, one line each (empty when feasible).")
     stale: bool = Field(description="D or the planner changed since S was planned: replan before a foil.")
+    revision: int = Field(description="D's revision: 0 as loaded, the next number for each D not had before, "
+                                      "an earlier D's number when D is that D again (an undo).")
+    solution_id: str | None = Field(description="S by its content; each history item names the revision and "
+                                                "the S it was computed on.")
+    adopted: int | None = Field(description="S is the S' of this answer (its `n`), adopted; null for a planned S.")
     edits: dict[str, Any] = Field(description="done (oldest first) and undone (next redo first) edits.")
     history: list[dict[str, Any]] = Field(description="Each foil asked: n, at, foil, text, feasible, error, ...")
     study: dict[str, Any] | None = Field(description="Study mode: whether assessed and finished; null otherwise.")

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Path, Request, Response
 
 from cemrs_console.api.common import console, json_of, json_text
-from cemrs_console.api.models import ERRORS, DiagnoseIn, FoilIn, ParsedOut, ParseIn, json_doc
+from cemrs_console.api.models import ERRORS, AdoptIn, DiagnoseIn, FoilIn, ParsedOut, ParseIn, SessionState, json_doc
 from cemrs_console.errors import NotFound
 from cemrs_console.workspace import short
 
@@ -46,6 +46,17 @@ def answer(sid: str, n: Annotated[int, Path(ge=0, le=2**63 - 1, description="The
     if found is None:
         raise NotFound(f"session '{sid}' has no answer {n}")
     return json_of(found)
+
+
+@router.post("/adopt", summary="Make an answer's S' the plan S", response_model=SessionState)
+def adopt(sid: str, body: AdoptIn, request: Request) -> dict[str, Any]:
+    """When an answer found S' better than S (`details.better_than_system`), for D and S as
+    they are now: S' becomes S (the plan's `planner` says it was adopted). Kept in the
+    session's events; not in study mode."""
+    c = console(request)
+    ws = c.workspace(sid)
+    ws.adopt(body.answer)
+    return c.state(ws)
 
 
 @router.post("/diagnose", summary="Which values of D would make the foil win",

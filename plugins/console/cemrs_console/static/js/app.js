@@ -6,10 +6,11 @@ import { Builder } from "./builder.js";
 import { renderDiagnosis } from "./diagnosis.js";
 import { renderGantt } from "./gantt.js";
 import { renderMap } from "./map.js";
+import { currentToast, message, near, onPlaced, placeToast } from "./messages.js";
 import { fill, hashSession, listSessions, newSessionDialog } from "./sessions.js";
 import { showGate } from "./study.js";
-import { renderEdits, renderTasks, renderTypes } from "./tables.js";
-import { api, clear, h, minutes, num, robotColours, vector } from "./util.js";
+import { bindTabs, renderEdits, renderTasks, renderTypes, selectTab } from "./tables.js";
+import { api, clear, entryName, entryTab, entryValue, h, keepFocus, minutes, num, robotColours, traitList } from "./util.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -18,29 +19,25 @@ const app = {
   installed: null,
   answer: null, // the explanation shown in the sandbox (the CLI's explain JSON) and its history number
   answerN: null,
-  diagnosis: null, // the last diagnosis this tab asked for (the CLI's diagnose JSON)
+  answerBasis: null, // the revision of D and the S it was computed on, until the history has it
+  diagnosis: null, // the last diagnosis this tab asked for (the CLI's diagnose JSON), and its basis
+  diagnosisBasis: null,
   finishing: false,
   builder: null,
   busy: false,
 };
 
 // --- talking to the server ------------------------------------------------------------
-function message(text, kind = "info") {
-  const node = $("message");
-  node.textContent = text || "";
-  node.className = `message ${kind}`;
-}
-
-async function act(work, okText) {
+// ``reword`` puts a refusal in the tables' words (an entry's path as its name).
+async function act(work, where = null, reword = (text) => text) {
   if (app.busy) return null;
   app.busy = true;
   document.body.classList.add("busy");
+  if (currentToast()?.kind === "error") message(""); // the next action takes an error away
   try {
-    const result = await work();
-    if (okText) message(typeof okText === "function" ? okText(result) : okText, "ok");
-    return result;
+    return await work();
   } catch (err) {
-    message(err.message, "error");
+    message(reword(err.message), "error", where);
     return null;
   } finally {
     app.busy = false;
@@ -50,10 +47,45 @@ async function act(work, okText) {
 
 const path = (tail = "") => `/api/sessions/${app.state.id}${tail}`;
 
-async function post(tail, body, okText) {
-  const state = await act(() => api("POST", path(tail), body ?? {}), okText);
-  if (state) render(state);
+async function post(tail, body, okText, where = near.system, reword = undefined) {
+  const state = await act(() => api("POST", path(tail), body ?? {}), where, reword);
+  if (state) {
+    render(state);
+    if (okText) message(typeof okText === "function" ? okText(state) : okText, "ok", where);
+  }
   return state;
+}
+
+// --- which answers and diagnoses still hold -----------------------------------------------
+// Each is bound to the revision of D and the plan S it was computed on; once either changed,
+// it is out of date: marked so, its S' not drawn, its Set and adopt buttons off.
+function outdated(basis, n = null) {
+  const st = app.state;
+  if (!basis) return null;
+  if (basis.revision !== st.revision) {
+    return `computed for an earlier D (D rev ${basis.revision}; D is now rev ${st.revision})`;
+  }
+  if (basis.solution && basis.solution !== st.solution_id) {
+    return n !== null && st.adopted === n ? "its S′ is now S (adopted)" : "computed for another plan S";
+  }
+  return null;
+}
+
+function answerBasis() {
+  if (!app.answer) return null;
+  const item = app.state.history.find((x) => x.n === app.answerN);
+  return item ? { revision: item.revision, solution: item.solution } : app.answerBasis;
+}
+
+function diagnosisShown() {
+  const st = app.state;
+  if (app.diagnosis) {
+    const basis = { ...app.diagnosisBasis };
+    if (app.diagnosis.revision !== undefined) basis.revision = app.diagnosis.revision;
+    return { doc: app.diagnosis, basis };
+  }
+  const last = st.diagnose.last;
+  return last ? { doc: last, basis: { revision: last.revision, solution: last.solution } } : { doc: null, basis: null };
 }
 
 // --- what can be done now -------------------------------------------------------------
@@ -82,21 +114,34 @@ function render(state) {
   if (switched) {
     app.answer = null;
     app.answerN = null;
+    app.answerBasis = null;
     app.diagnosis = null;
+    app.diagnosisBasis = null;
     app.finishing = false;
+    message(""); // a message never outlives its session
   }
   document.title = `cemrs console · ${state.domain.name}`;
-  renderHeader(state);
-  renderSystem(state);
-  renderSandbox(state);
-  alignRows();
+  keepFocus(() => {
+    renderHeader(state);
+    renderSystem(state);
+    renderSandbox(state);
+    alignRows();
+  });
+  placeToast();
 }
 
 // S and S' side by side: the row of the map and its side column is as tall in both panels,
 // so that the two Gantt charts start on the same line too.
+// Panels one above the other (a narrow window) have no rows to share. A part of a row that
+// changes size on its own (a map drawn to a new width, a message come or gone) aligns them again.
+const rowParts = typeof ResizeObserver === "function" ? new ResizeObserver(() => requestAnimationFrame(alignRows)) : null;
+
 function alignRows() {
   const rows = [...document.querySelectorAll(".panel .top")].filter((r) => r.offsetParent !== null);
   for (const r of rows) r.style.minHeight = "";
+  if (rowParts) for (const part of document.querySelectorAll(".top > *, #builder > *")) rowParts.observe(part);
+  const [left, right] = [$("system").getBoundingClientRect(), $("sandbox").getBoundingClientRect()];
+  if (rows.length < 2 || right.left < left.right) return;
   const tallest = Math.max(...rows.map((r) => r.getBoundingClientRect().height));
   for (const r of rows) r.style.minHeight = `${tallest}px`;
 }
@@ -123,13 +168,21 @@ function renderHeader(st) {
 
 function span() {
   const s = app.state.plan.solution.makespan || 0;
-  const f = app.answer && app.answer.foil_solution ? app.answer.foil_solution.makespan || 0 : 0;
-  return Math.max(s, f);
+  const doc = app.answer;
+  const nearest = doc && doc.details && doc.details.nearest && doc.details.nearest.found ? doc.details.nearest.makespan : 0;
+  const f = doc && doc.foil_solution ? doc.foil_solution.makespan || 0 : 0;
+  return Math.max(s, f, nearest || 0);
+}
+
+// The entries the answer on screen reveals, while it holds: their cells are marked in the tables.
+function revealed() {
+  if (!app.answer || outdated(answerBasis(), app.answerN)) return new Set();
+  return new Set((app.answer.revealed || []).map((r) => r.entry));
 }
 
 function renderSystem(st) {
   const solution = st.plan.solution;
-  $("makespan").textContent = solution.feasible ? `makespan ${minutes(solution.makespan)} min` : "infeasible";
+  $("makespan").textContent = `${solution.feasible ? `makespan ${minutes(solution.makespan)} min` : "infeasible"} · D rev ${st.revision}`;
   $("stale").hidden = !st.stale;
   renderMap($("map-s"), { domain: st.domain, solution, colours: colours(), sessionId: st.id,
     caption: "Map of S", onPick: (kind, name) => app.builder.mapPick(kind, name), selected: app.builder?.selected });
@@ -143,10 +196,10 @@ function renderSystem(st) {
   const who = h("ul", { class: "legend", "aria-label": "Robots" });
   for (const r of st.domain.robots) {
     const type = st.domain.robot_types[r.type];
-    who.append(h("li", {}, h("span", { class: "swatch", style: `background:${colours()[r.name]}` }),
-      h("span", { text: r.name }), h("span", { class: "type", text: `${r.type} · ${num(type.speed)} m/s · ${vector(type.traits)}` })));
+    who.append(h("li", { dataset: { robot: r.name } }, h("span", { class: "swatch", style: `background:${colours()[r.name]}` }),
+      h("span", { text: r.name }), h("span", { class: "type", text: `${r.type} · ${num(type.speed)} m/s · ${traitList(st.domain, type.traits)}` })));
   }
-  side.append(who, h("p", { class: "note", text: `Vectors: ${st.domain.traits.join(", ")}.` }));
+  side.append(who);
   if (st.domain.precedence.length) {
     side.append(h("p", { class: "note", text: "Task network: " + st.domain.precedence.map(([a, b]) => `${a} before ${b}`).join(", ") }));
   }
@@ -164,10 +217,16 @@ function renderSystem(st) {
     current[e.entry] = e.after;
   }
   const changed = (entry) => entry in current && current[entry] !== original[entry];
-  const hooks = { colours, blocked: editBlocked, edit, undo, redo, replan, closeEditors, changed };
+  const hooks = { colours, blocked: editBlocked, edit, undo, redo, replan, closeEditors, changed, revealed: revealed() };
   renderTasks($("pane-tasks"), st, hooks);
   renderTypes($("pane-types"), st, hooks);
   renderEdits($("pane-edits"), st, hooks);
+}
+
+// The map of S shows what the foil builder has picked: S's side is drawn again, the message kept.
+function redrawSystem() {
+  keepFocus(() => { renderSystem(app.state); alignRows(); });
+  placeToast();
 }
 
 function closeEditors() {
@@ -176,50 +235,85 @@ function closeEditors() {
 
 function renderSandbox(st) {
   const gate = showGate($("study-gate"), st, app.finishing, {
-    assess: (yes) => post("/assess", { looks_correct: yes }, "Thank you. The sandbox is open: ask foils and correct D."),
-    finish: (yes) => post("/finish", { looks_correct: yes }, "Recorded. This scenario is finished."),
+    assess: (yes) => post("/assess", { looks_correct: yes }, "Thank you. The sandbox is open: ask foils and correct D.", near.ask),
+    finish: (yes) => post("/finish", { looks_correct: yes }, "Recorded. This scenario is finished.", near.gate),
     back: () => { app.finishing = false; render(app.state); },
   });
   $("sandbox-body").hidden = gate;
   app.builder.setState(st, askBlocked());
-  renderAnswer({ state: st, answer: app.answer, answerN: app.answerN, colours: colours(), span: span(),
-    onPick: (kind, name) => app.builder.mapPick(kind, name), selected: app.builder.selected });
+  const reason = outdated(answerBasis(), app.answerN);
+  renderAnswer({ state: st, answer: app.answer, answerN: app.answerN, basis: answerBasis(), outdated: reason,
+    colours: colours(), span: span(), onPick: (kind, name) => app.builder.mapPick(kind, name),
+    selected: app.builder.selected, openEntry, adopt, blocked: editBlocked() });
   renderHistory(st, app.answerN, showAnswer);
-  renderDiagnosis($("diagnosis"), app.diagnosis || st.diagnose.last, { edit, blocked: editBlocked() });
+  const { doc, basis } = diagnosisShown();
+  const late = doc ? outdated(basis) : null;
+  const node = $("diagnosis");
+  // diagnosis.js: ``blocked`` (a reason, or null) turns its Set buttons off; ``outdated`` says why it no
+  // longer holds; ``openEntry`` makes a chip of its segments open a value's editor, as the answer's do
+  renderDiagnosis(node, doc, { edit, blocked: editBlocked() || (late ? `Out of date: ${late}` : null), outdated: late,
+    revision: st.revision, openEntry: late ? null : openEntry });
+  if (late && !node.querySelector(".outdated")) {
+    node.prepend(h("p", { class: "outdated" }, h("span", { class: "badge warn", text: "out of date" }),
+      ` This diagnosis was ${late}: its Set buttons are off. Diagnose again for D as it is now.`));
+  }
 }
 
 async function showAnswer(n) {
-  const doc = await act(() => api("GET", path(`/history/${n}`)));
+  const doc = await act(() => api("GET", path(`/history/${n}`)), near.answer);
   if (!doc) return;
   app.answer = doc;
   app.answerN = n;
   render(app.state);
+  const late = outdated(answerBasis(), n);
+  if (late) message(`This answer was ${late}; it is shown for reading only.`, "info", near.answer);
+}
+
+// A chip of the answer: the tab that holds the value, its editor open, its input focused.
+function openEntry(entry) {
+  selectTab(entryTab(entry), false);
+  const button = document.querySelector(`button.edit[data-entry="${CSS.escape(entry)}"]`);
+  if (!button) return;
+  button.scrollIntoView({ block: "center" });
+  if (button.disabled) {
+    message(`${entryName(entry)} cannot be edited now: ${editBlocked() || "the session is busy"}`, "info", near.entry(entry));
+    return;
+  }
+  button.click();
 }
 
 // --- actions ----------------------------------------------------------------------
 async function ask(shorts) {
-  const doc = await act(() => api("POST", path("/foils"), { foil: shorts }));
+  const basis = { revision: app.state.revision, solution: app.state.solution_id };
+  const doc = await act(() => api("POST", path("/foils"), { foil: shorts }), near.ask);
   if (!doc) {
+    const keep = currentToast();
     await reload();
+    if (keep) message(keep.text, keep.kind, keep.where); // a refused question keeps its message by the Ask button
     return;
   }
   app.answer = doc;
   app.answerN = null;
+  app.answerBasis = basis;
   render(app.state); // the answer shows at once; the history follows with the session's state
-  message(doc.feasible ? "Answered: S′ is beside S." : "Answered: the foil is infeasible.", "ok");
-  const state = await act(() => api("GET", path()));
+  const state = await act(() => api("GET", path()), near.ask);
   if (state) {
     app.answerN = state.history.length ? state.history[state.history.length - 1].n : null;
     render(state);
   }
+  const foil = doc.foil_solution;
+  const said = doc.feasible && foil ? `S′ takes ${minutes(foil.makespan)} min, S ${minutes(doc.system.makespan)} min`
+    : "the foil is infeasible";
+  message(`Answered: ${said}. The answer is below the Gantt chart of S′.`, "ok", near.ask);
 }
 
-const edit = (entry, value) => post("/edits", { entry, value }, `Set ${entry} = ${value}. S is out of date until you replan.`);
-const undo = () => post("/undo", {}, "Undone.");
-const redo = () => post("/redo", {}, "Redone.");
-const replan = () => post("/replan", {}, "S planned again for D as it is now.").then((st) => {
-  if (st) { app.answer = null; app.answerN = null; render(st); }
-});
+const edit = (entry, value) => post("/edits", { entry, value },
+  `${entryName(entry)} set to ${entryValue(entry, value)}. S is out of date until you replan (or undo).`, near.entry(entry),
+  (text) => `${entryName(entry)} not set to ${num(value)}: ${text.replace(`${entry} = ${num(value)}: `, "").replace(`, got ${num(value)}`, "")}`);
+const undo = () => post("/undo", {}, (st) => `Undone: D rev ${st.revision}${st.stale ? "; replan for S" : ", planned before: its S is back"}.`);
+const redo = () => post("/redo", {}, (st) => `Redone: D rev ${st.revision}${st.stale ? "; replan for S" : ", planned before: its S is back"}.`);
+const replan = () => post("/replan", {}, "S planned again for D as it is now.");
+const adopt = (n) => post("/adopt", { answer: n }, "S′ is now the plan S.", near.system);
 
 // The foil being built, else the last one asked; an infeasible S needs none.
 async function runDiagnosis() {
@@ -228,14 +322,17 @@ async function runDiagnosis() {
   const foil = app.builder.draft.length ? app.builder.draft.map((d) => d.short)
     : asked.length ? asked[asked.length - 1].foil : [];
   if (!foil.length && st.plan.solution.feasible) {
-    message("Build or ask a foil first: the diagnosis looks for the values of D under which it would win.", "error");
+    message("Build or ask a foil first: the diagnosis looks for the values of D under which it would win.", "error", near.ask);
     return;
   }
-  message("Diagnosing: trying values of D one at a time, then in pairs…");
-  const doc = await act(() => api("POST", path("/diagnose"), { foil }), "Diagnosis below the answer.");
-  if (!doc) return;
+  message("Diagnosing: trying values of D one at a time, then in pairs…", "progress", near.diagnosis);
+  const basis = { revision: st.revision, solution: st.solution_id };
+  const doc = await act(() => api("POST", path("/diagnose"), { foil }), near.diagnosis);
+  if (!doc) return; // act showed the error in the progress message's place
   app.diagnosis = doc;
+  app.diagnosisBasis = basis;
   await reload();
+  message("Diagnosis below the answer.", "ok", near.diagnosis);
   $("diagnosis").scrollIntoView({ block: "nearest" });
 }
 
@@ -243,21 +340,25 @@ async function save(confirmed = false) {
   try {
     const result = await api("POST", path("/save"), { confirm: confirmed });
     await reload(); // first, so the page is settled (no editor closed under the user) when the message shows
-    message(`Saved D to ${result.path}${result.backup ? `; the file as it was is kept as ${result.backup}` : ""}.`, "ok");
+    message(`Saved D to ${result.path}${result.backup ? `; the file as it was is kept as ${result.backup}` : ""}.`, "ok", near.system);
   } catch (err) {
     if (err.status === 409 && err.extra.confirm && !confirmed) {
       if (window.confirm(`${err.message}.\n\nOverwrite it?`)) await save(true);
-      else message("Not saved.", "info");
+      else message("Not saved.", "info", near.system);
     } else {
-      message(err.message, "error");
+      message(err.message, "error", near.system);
     }
   }
 }
 
 async function choose(changes) {
-  const state = await act(() => api("PUT", path("/choices"), changes), "Choice kept for this session.");
-  if (state) render(state);
-  else render(app.state); // put the selects back as the session has them
+  const state = await act(() => api("PUT", path("/choices"), changes));
+  if (state) {
+    render(state);
+    message(`Choice kept for this session${state.stale ? "; S is out of date until you replan" : ""}.`, "ok", near.system);
+  } else {
+    render(app.state); // put the selects back as the session has them
+  }
 }
 
 async function reload() {
@@ -297,13 +398,13 @@ async function boot() {
   $("choice-threshold").addEventListener("change", (e) => {
     const z = Number(e.target.value);
     if (e.target.value !== "" && z >= 0) choose({ threshold: z });
-    else { message("Z is a number >= 0.", "error"); render(app.state); }
+    else { message("Z is a number >= 0.", "error", near.system); render(app.state); }
   });
   app.builder = new Builder($("builder"), {
     parse: (text) => api("POST", path("/parse"), { text }),
     ask,
     colours,
-    changed: () => { renderSystem(app.state); alignRows(); }, // the map of S shows what is picked
+    changed: redrawSystem, // the map of S shows what is picked
   });
   $("undo").addEventListener("click", undo);
   $("redo").addEventListener("click", redo);
@@ -319,7 +420,8 @@ async function boot() {
     start({ scenario: $("new-scenario").value, label: $("new-label").value, planner: $("new-planner").value,
       explainer: $("new-explainer").value, templates: $("new-templates").value, threshold: z === "" ? null : Number(z) });
   });
-  bindTabs();
+  onPlaced(alignRows);
+  bindTabs(placeToast); // a message about a value shows again with its tab
   bindKeys();
   window.addEventListener("resize", alignRows);
   window.addEventListener("hashchange", () => { const sid = hashSession(); if (sid && sid !== app.state?.id) open(sid); });
@@ -336,27 +438,6 @@ async function refreshIfChanged() {
     const state = await api("GET", path());
     if (state.version !== app.state.version) render(state);
   } catch (err) { /* the next action reports it */ }
-}
-
-function bindTabs() {
-  const tabs = [...document.querySelectorAll('[role="tab"]')];
-  const select = (tab) => {
-    for (const t of tabs) {
-      const on = t === tab;
-      t.setAttribute("aria-selected", String(on));
-      t.tabIndex = on ? 0 : -1;
-      $(t.getAttribute("aria-controls")).hidden = !on;
-    }
-    tab.focus();
-  };
-  tabs.forEach((tab, i) => {
-    tab.tabIndex = i === 0 ? 0 : -1;
-    tab.addEventListener("click", () => select(tab));
-    tab.addEventListener("keydown", (e) => {
-      if (e.key === "ArrowRight") select(tabs[(i + 1) % tabs.length]);
-      if (e.key === "ArrowLeft") select(tabs[(i + tabs.length - 1) % tabs.length]);
-    });
-  });
 }
 
 function bindKeys() {

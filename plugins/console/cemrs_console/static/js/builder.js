@@ -1,7 +1,7 @@
 // The foil builder: the foil allocation A' as a matrix of tasks by robots, built by clicking
 // (put a robot on a task, take one off, swap two, order two tasks) or by typing questions.
 
-import { applyFoil, clear, h, questionText, shortOf, taskTip } from "./util.js";
+import { applyFoil, clear, h, keepFocus, questionText, shortOf, taskTip } from "./util.js";
 import { attachTip } from "./tooltip.js";
 
 const HINTS = {
@@ -23,7 +23,9 @@ export class Builder {
 
   setState(state, blocked) {
     const names = (st) => (st ? JSON.stringify([st.domain.robots.map((r) => r.name), st.domain.tasks.map((t) => t.name)]) : "");
-    if (!this.state || names(this.state) !== names(state) || this.state.id !== state.id) {
+    // the questions are about S: a new S (a replan, an undo back to a planned D, an adoption) empties the foil
+    if (!this.state || names(this.state) !== names(state) || this.state.id !== state.id
+        || this.state.solution_id !== state.solution_id) {
       this.draft = [];
       this.pending = null;
     }
@@ -121,6 +123,10 @@ export class Builder {
 
   // --- drawing ----------------------------------------------------------------------
   render() {
+    keepFocus(() => this.draw()); // a click on a cell keeps the focus on that cell
+  }
+
+  draw() {
     const root = clear(this.root);
     if (!this.state || !this.state.plan) return;
     const { domain } = this.state;
@@ -141,7 +147,7 @@ export class Builder {
     const list = h("ol", { class: "draft", "aria-label": "The foil: questions asked together" });
     this.draft.forEach((d, i) => {
       list.append(h("li", { title: d.text }, h("code", { text: d.short }),
-        h("button", { type: "button", class: "remove", "aria-label": `Remove ${d.short}`, title: "Remove",
+        h("button", { type: "button", class: "remove", "aria-label": `Remove the question: ${d.text}`, title: "Remove",
           onclick: () => { this.draft.splice(i, 1); this.render(); this.hooks.changed(); } }, "×")));
     });
     if (!this.draft.length) list.append(h("li", { class: "empty", text: "No question yet." }));

@@ -1,35 +1,81 @@
-// The core's diagnosis (cemrs diagnose) under the answer: its text in the session's pack, and
-// the best changes of D, each value one click from being set (still one edit at a time).
+// The core's diagnosis (cemrs diagnose) under the answer: its text in the session's pack, each
+// value of D a chip, and the best changes of D, each value one click from being set (still one
+// edit at a time). Every Set button carries the revision of D and the plan S the diagnosis was
+// computed on (data-revision, data-solution), so that the page can turn it off once D moved on.
 
-import { clear, h, num, shortOf } from "./util.js";
+import { chipMaker, prose } from "./answer.js";
+import { clear, entryName, entryValue, h, shortOf } from "./util.js";
 
 const SHOWN = 5;
 
-// ``doc`` is the diagnose JSON, or the session's last diagnosis as the state keeps it.
+// The range of values over which a single change succeeds, as the text words it.
+function rangeText(entry, range) {
+  if (!range || (range.low === null && range.high === 0)) return null; // down to 0 and ending there: the value 0
+  const low = range.low_shown === null ? null : `${range.low_strict ? "more than" : "at least"} ${entryValue(entry, range.low_shown)}`;
+  const high = range.high_shown === null ? null : `${range.high_strict ? "less than" : "at most"} ${entryValue(entry, range.high_shown)}`;
+  return [low, high].filter(Boolean).join(" and ");
+}
+
+// The best candidate of each set of entries, in rank order, as the text shows them (the JSON
+// keeps every value tried; the state's last diagnosis keeps only these).
+function distinct(candidates) {
+  const seen = new Set();
+  return candidates.filter((c) => {
+    const key = c.changes.map((ch) => ch.entry).join(" ");
+    if (seen.has(key)) return false;
+    seen.add(key);
+    return true;
+  });
+}
+
+function effectText(candidate) {
+  if (candidate.chosen) return "the planner would choose your plan";
+  if (candidate.keeps) return "the planner would plan what you asked";
+  const rel = candidate.relative_difference;
+  let out = candidate.system_makespan === null ? "your plan feasible, the system's not" : null;
+  if (out === null && rel !== null && rel !== undefined) {
+    const pct = Math.abs(rel * 100);
+    out = pct < 0.5 ? "your plan as long as the system's" : `your plan ${pct.toFixed(0)}% shorter than the system's`;
+  }
+  if (candidate.chosen === false) out = `${out ? `${out}, but ` : ""}the planner would still choose another plan`;
+  return out;
+}
+
+// ``doc`` is the diagnose JSON, or the session's last diagnosis as the state keeps it; hooks:
+// edit(entry, value), blocked (a reason the Set buttons are off, or null), revision (D's
+// revision now, used when the doc has none), openEntry (a chip's editor).
 export function renderDiagnosis(node, doc, hooks) {
   clear(node);
   node.hidden = !doc;
   if (!doc) return;
   const asked = doc.asked || (doc.foil || []).map(shortOf);
   node.append(h("h3", { text: asked.length ? `Diagnosis of ${asked.join("; ")}` : "Diagnosis of an infeasible S" }));
-  if (doc.text) node.append(h("pre", { class: "text", text: doc.text }));
-  const best = doc.best || (doc.candidates || []).filter((c) => c.success);
+  const revision = doc.revision ?? hooks.revision;
+  if (doc.segments && doc.segments.length && hooks.openEntry) {
+    node.append(prose(doc.segments, chipMaker(hooks.openEntry), { class: "prose text" }));
+  } else if (doc.text) {
+    node.append(h("pre", { class: "text", text: doc.text }));
+  }
+  const best = doc.best || distinct((doc.candidates || []).filter((c) => c.success));
   if (!best.length) return;
-  const list = h("ol", { class: "candidates" });
+  const list = h("ol", { class: "candidates", "aria-label": "Values to check" });
   for (const candidate of best.slice(0, SHOWN)) {
     const item = h("li");
     for (const change of candidate.changes) {
-      item.append(h("code", { text: change.entry }), ` ${num(change.old)} → ${num(change.new)} `,
-        h("button", { type: "button", disabled: Boolean(hooks.blocked), title: `Set ${change.entry} to ${num(change.new)}`,
-          onclick: () => hooks.edit(change.entry, change.new) }, "Set"), " ");
+      const name = entryName(change.entry);
+      const to = entryValue(change.entry, change.new); // exactly what the button sets
+      const range = candidate.changes.length === 1 ? rangeText(change.entry, candidate.range) : null;
+      item.append(h("span", { class: "change", text: `${name}: ${entryValue(change.entry, change.old)} → ${to}` }),
+        ...(range ? [h("span", { class: "note", text: ` (${range} would do)` })] : []), " ",
+        h("button", {
+          type: "button", class: "set", disabled: Boolean(hooks.blocked), title: hooks.blocked || null,
+          dataset: { entry: change.entry, value: String(change.new), revision: revision ?? "",
+            solution: doc.solution ?? "" },
+          onclick: () => hooks.edit(change.entry, change.new),
+        }, `Set ${name} to ${to}`), " ");
     }
-    const rel = candidate.relative_difference;
-    if (rel !== null && rel !== undefined) {
-      const pct = Math.abs(rel * 100);
-      const text = pct < 0.05 ? "your plan as long as S"
-        : `your plan ${pct.toFixed(pct < 1 ? 1 : 0)}% ${rel < 0 ? "shorter" : "longer"} than S`;
-      item.append(h("span", { class: "note", text }));
-    }
+    const effect = effectText(candidate);
+    if (effect) item.append(h("span", { class: "note", text: effect }));
     list.append(item);
   }
   node.append(list);

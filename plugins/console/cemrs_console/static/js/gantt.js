@@ -20,7 +20,7 @@ export function renderGantt(figure, view) {
   const { domain, solution, colours, span, reference, caption } = view;
   const height = domain.robots.length * ROW + AXIS + LEGEND + 6;
   const svg = s("svg", { viewBox: `0 0 ${WIDTH} ${height}`, class: "gantt-svg", role: "group",
-    "aria-label": caption });
+    "aria-label": `${caption}: Tab to its bars, then the arrow keys move between them` });
   const total = Math.max(span || 0, solution.makespan || 0, 1);
   const x = (t) => LABEL + (t / total) * (WIDTH - LABEL - 8);
   const chartBottom = domain.robots.length * ROW + 4;
@@ -41,22 +41,20 @@ export function renderGantt(figure, view) {
     svg.append(s("line", { x1: LABEL, x2: WIDTH - 8, y1: top + ROW - 1, y2: top + ROW - 1, class: "row-line" }));
     const plan = solution.robots[robot.name];
     if (!plan) return;
+    const when = (from, to) => `${minutes(from)} to ${minutes(to)} min`;
     for (const leg of plan.legs) {
       const task = solution.tasks[leg.to_task];
-      bar(svg, x, top, leg.depart, leg.arrive, "travel", colour,
-        `${robot.name} travels to ${leg.to_task}: ${minutes(leg.arrive - leg.depart)} min, ` +
-        `${(leg.length / 1000).toFixed(2)} km (${minutes(leg.depart)}–${minutes(leg.arrive)})`);
+      bar(svg, x, top, leg.depart, leg.arrive, "travel", colour, `${robot.name}, travel to ${leg.to_task}, ${when(leg.depart, leg.arrive)}`,
+        `${robot.name} travels ${(leg.length / 1000).toFixed(1)} km to ${leg.to_task}: ${minutes(leg.arrive - leg.depart)} min`);
       if (task.start - leg.arrive > 1e-6) {
-        bar(svg, x, top, leg.arrive, task.start, "waiting", colour,
-          `${robot.name} waits ${minutes(task.start - leg.arrive)} min for ${leg.to_task} ` +
-          `(${minutes(leg.arrive)}–${minutes(task.start)})`);
+        bar(svg, x, top, leg.arrive, task.start, "waiting", colour, `${robot.name}, waits for ${leg.to_task}, ${when(leg.arrive, task.start)}`,
+          `${robot.name} waits ${minutes(task.start - leg.arrive)} min for ${leg.to_task} to start`);
       }
-      const work = bar(svg, x, top, task.start, task.finish, "work", colour,
-        `${leg.to_task} (${solution.allocation[leg.to_task].join(", ")}): ${minutes(task.duration)} min ` +
-        `(${minutes(task.start)}–${minutes(task.finish)})`);
+      const work = bar(svg, x, top, task.start, task.finish, "work", colour, `${robot.name}, ${leg.to_task}, ${when(task.start, task.finish)}`,
+        `${leg.to_task} by ${solution.allocation[leg.to_task].join(", ")}: duration ${minutes(task.duration)} min`);
       if (x(task.finish) - x(task.start) > 22) {
         svg.append(s("text", { x: (x(task.start) + x(task.finish)) / 2, y: top + ROW / 2 + 4, class: "bar-label",
-          "text-anchor": "middle", text: leg.to_task, "pointer-events": "none" }));
+          "text-anchor": "middle", text: leg.to_task, "pointer-events": "none", "aria-hidden": "true" }));
       }
       work.dataset.task = leg.to_task;
     }
@@ -70,15 +68,49 @@ export function renderGantt(figure, view) {
       class: "makespan" }));
   }
   legend(svg, chartBottom + AXIS + 2, reference !== undefined && reference !== null);
+  rove(svg);
   clear(figure).append(svg);
 }
 
-function bar(svg, x, top, from, to, kind, colour, tip) {
+// ``name``: what a screen reader says of the bar ("firetruck1, D2, 29.6 to 38.0 min"); the
+// tooltip, on hover and on focus alike, says it and what the bar is made of.
+function bar(svg, x, top, from, to, kind, colour, name, detail) {
   const rect = s("rect", { x: x(from), y: top + 3, width: Math.max(x(to) - x(from), 0.8), height: ROW - 7,
-    class: `bar ${kind}`, fill: kind === "waiting" ? null : colour, stroke: colour, tabindex: -1 });
-  attachTip(rect, tip);
+    class: `bar ${kind}`, fill: kind === "waiting" ? null : colour, stroke: colour, tabindex: -1, role: "img",
+    "aria-label": name, dataset: { bar: name } });
+  attachTip(rect, `${name}\n${detail}`);
   svg.append(rect);
   return rect;
+}
+
+// One tab stop per chart (roving focus): the arrow keys go along a robot's bars and to the
+// robots above and below, Home and End to the first and the last bar.
+function rove(svg) {
+  const bars = [...svg.querySelectorAll("rect.bar[data-bar]")];
+  if (!bars.length) return;
+  bars[0].setAttribute("tabindex", "0");
+  const rowOf = (b) => Number(b.getAttribute("y"));
+  const go = (from, to) => {
+    if (!to || to === from) return;
+    from.setAttribute("tabindex", "-1");
+    to.setAttribute("tabindex", "0");
+    to.focus();
+  };
+  bars.forEach((b, i) => b.addEventListener("keydown", (e) => {
+    const across = (dir) => {
+      const rows = [...new Set(bars.map(rowOf))].sort((p, q) => p - q);
+      const row = rows[rows.indexOf(rowOf(b)) + dir];
+      const mid = Number(b.getAttribute("x")) + Number(b.getAttribute("width")) / 2;
+      const near = (c) => Math.abs(Number(c.getAttribute("x")) + Number(c.getAttribute("width")) / 2 - mid);
+      return bars.filter((c) => rowOf(c) === row).sort((p, q) => near(p) - near(q))[0];
+    };
+    const to = { ArrowRight: bars[i + 1], ArrowLeft: bars[i - 1], ArrowDown: across(1), ArrowUp: across(-1),
+      Home: bars[0], End: bars[bars.length - 1] }[e.key];
+    if (e.key in { ArrowRight: 1, ArrowLeft: 1, ArrowDown: 1, ArrowUp: 1, Home: 1, End: 1 }) {
+      e.preventDefault();
+      go(b, to);
+    }
+  }));
 }
 
 function legend(svg, y, withReference) {

@@ -2,9 +2,10 @@
 
 const SVG = "http://www.w3.org/2000/svg";
 
-// One colour per robot, in D's robot order, the same on the map, the Gantt chart and the matrix.
-export const PALETTE = ["#1f6fb2", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#138d90", "#7f5539",
-  "#c2185b", "#5d6d7e", "#9a8c00"];
+// One colour per robot, in D's robot order, the same on the map, the Gantt chart and the matrix;
+// each at least 4.5:1 against white, as a robot's name in its colour and white text on its bars need.
+export const PALETTE = ["#1f6fb2", "#c0392b", "#267a4c", "#8e44ad", "#b34700", "#0f7a7d", "#7f5539",
+  "#c2185b", "#5d6d7e", "#786c00"];
 
 export function robotColours(domain) {
   const out = {};
@@ -119,24 +120,96 @@ export function applyFoil(allocation, questions) {
   return { allocation: a, orders };
 }
 
-// Tooltips for what a robot or a task is in D: the type's traits and speed, the requirement vector.
+// --- values of D in the tables' words ------------------------------------------------
+// An entry path as a person names it: "ambulance speed", "ambulance arm", "D1 capacity requirement".
+export function entryName(entry) {
+  const p = entry.split(".");
+  if (p[0] === "robot_types" && p[2] === "speed") return `${p[1]} speed`;
+  if (p[0] === "robot_types" && p[2] === "traits") return `${p[1]} ${p[3]}`;
+  if (p[0] === "tasks" && p[2] === "requires") return `${p[1]} ${p[3]} requirement`;
+  return entry;
+}
+
+// A value of D with its unit: a speed in m/s, trait amounts and requirements as plain numbers.
+export function entryValue(entry, value) {
+  return entry.endsWith(".speed") ? `${num(value)} m/s` : num(value);
+}
+
+// Which tab of D holds an entry's editor.
+export function entryTab(entry) {
+  return entry.startsWith("tasks.") ? "tasks" : "types";
+}
+
+export function kmh(speed) {
+  return `${num(Number((speed * 3.6).toFixed(1)))} km/h`;
+}
+
+// A trait vector as the tables read it: every trait by name with its amount (zeros left out).
+export function traitList(domain, values) {
+  const parts = domain.traits.map((u, i) => [u, values[i]]).filter(([, v]) => v !== 0).map(([u, v]) => `${u} ${num(v)}`);
+  return parts.length ? parts.join(", ") : "none";
+}
+
+// --- focus that survives a redraw -------------------------------------------------------
+// What the focused element is, so that the element drawn in its place can take the focus
+// back (a redraw replaces the nodes, and focus would fall to the top of the page).
+function focusKey() {
+  const el = document.activeElement;
+  if (!el || el === document.body) return null;
+  const d = el.dataset || {};
+  if (el.id) return `#${CSS.escape(el.id)}`;
+  if (d.entry) return `button.edit[data-entry="${CSS.escape(d.entry)}"], input.editor[data-entry="${CSS.escape(d.entry)}"]`;
+  if (d.bar) return `[data-bar="${CSS.escape(d.bar)}"]`;
+  if (d.task && d.robot) return `button.cell[data-task="${CSS.escape(d.task)}"][data-robot="${CSS.escape(d.robot)}"]`;
+  if (d.task && el.classList.contains("task-btn")) return `button.task-btn[data-task="${CSS.escape(d.task)}"]`;
+  if (d.n) return `[data-n="${CSS.escape(d.n)}"]`;
+  return null;
+}
+
+export function keepFocus(draw) {
+  const key = focusKey();
+  draw();
+  const now = document.activeElement;
+  if (!key || (now && now !== document.body && now.isConnected && !now.disabled)) return;
+  const found = [...document.querySelectorAll(key)].find((n) => n.offsetParent !== null || n instanceof SVGElement);
+  if (found) usable(found).focus({ preventScroll: true });
+}
+
+// A control the action turned off (Undo with nothing left to undo, Replan once planned) cannot
+// hold the focus: its nearest enabled neighbour takes it, not the top of the page.
+function usable(node) {
+  if (!node.disabled) return node;
+  const ok = (n) => n && n.matches("button, input, select") && !n.disabled && !n.hidden;
+  for (let n = node.nextElementSibling; n; n = n.nextElementSibling) if (ok(n)) return n;
+  for (let n = node.previousElementSibling; n; n = n.previousElementSibling) if (ok(n)) return n;
+  return node;
+}
+
+// Tooltips for what a robot or a task is in D, in the tables' words and units.
 export function robotTip(domain, name) {
   const robot = domain.robots.find((r) => r.name === name);
   const type = domain.robot_types[robot.type];
-  const traits = domain.traits.map((u, i) => `${u} ${num(type.traits[i])}`).join(", ");
-  return `${name}: ${robot.type}${type.aerial ? " (aerial)" : ""}\nspeed ${num(type.speed)} m/s\n` +
-    `traits ${vector(type.traits)}: ${traits}`;
+  return `${name}: ${robot.type}${type.aerial ? " (aerial)" : ""}\nspeed ${num(type.speed)} m/s (${kmh(type.speed)})\n` +
+    `traits: ${traitList(domain, type.traits)}`;
 }
 
 export function taskTip(domain, name, solution) {
   const task = domain.tasks.find((t) => t.name === name);
-  const needs = domain.traits.map((u, i) => `${u} ${num(task.requires[i])}`).join(", ");
-  let text = `${name}: ${task.kind}\nrequires ${vector(task.requires)}: ${needs}\nwork ${minutes(task.duration)} min`;
-  if (task.destination) text += `, then to (${task.destination.map(num).join(", ")})`;
   const plan = solution && solution.feasible ? solution.tasks[name] : null;
+  let text = `${name}: ${task.kind.replaceAll("_", " ")}\nrequires: ${traitList(domain, task.requires)}`;
   if (plan) {
     const team = solution.allocation[name].join(", ") || "nobody";
-    text += `\n${team}: ${minutes(plan.start)}–${minutes(plan.finish)} min`;
+    text += `\nin S: coalition ${team}; start ${minutes(plan.start)} min, finish ${minutes(plan.finish)} min, ` +
+      `duration ${minutes(plan.duration)} min`;
+  }
+  // what the duration is made of, in the words of the map's legend (no coordinates)
+  const work = `${minutes(task.duration)} min of work at the site`;
+  if (task.destination) {
+    const km = plan ? plan.length / 1000 : Math.hypot(task.destination[0] - task.origin[0], task.destination[1] - task.origin[1]) / 1000;
+    text += plan ? `\nof the duration, ${work}; the rest carrying its load ${km.toFixed(1)} km to its drop-off`
+      : `\n${work}, then its load carried ${km.toFixed(1)} km to its drop-off`;
+  } else if (!plan) {
+    text += `\n${work}`;
   }
   return text;
 }
