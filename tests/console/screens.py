@@ -1,8 +1,11 @@
 """Driving the console page as an operator does, and the documentation's screenshots.
 
-The browser tests use ``ConsolePage``; ``python tests/console/screens.py docs/images``
-starts a real server (sar-1, and a study scenario written by ``cemrs corrupt``) and takes
-the screenshots that docs/console.md shows, at 1280x800.
+The browser tests use ``ConsolePage``. ``python tests/console/screens.py docs/images`` starts a
+real server (sar-1, and a study scenario written by ``cemrs corrupt``) and takes the
+screenshots that docs/console.md shows: the console after a foil at 800, 1280 and 1920 px wide,
+and its parts at 1280x800. ``python tests/console/screens.py OUT --url URL --prefix NAME-``
+takes only the three widths from a server already running at URL (an older checkout's, say),
+so that two versions can be compared picture by picture.
 """
 
 from __future__ import annotations
@@ -16,6 +19,9 @@ from typing import Any
 from PIL import Image, ImageStat
 
 VIEWPORT = {"width": 1280, "height": 800}
+# The windows an operator uses: a narrow one (the page scrolls), a laptop's, a full HD screen.
+WIDTHS = {800: 800, 1280: 800, 1920: 1080}
+SAR_1_FOIL = [("D1", "dumptruck1"), ("D1", "ambulance1"), ("D1", "firetruck1")]
 
 
 def spread(png: bytes) -> tuple[int, float]:
@@ -78,6 +84,29 @@ class ConsolePage:
         self.page.click(f"#tab-{name}")
 
 
+def width_screenshots(browser: Any, url: str, out: Path, prefix: str = "console-",
+                      widths: dict[int, int] = WIDTHS, whole: bool = True) -> list[Path]:
+    """The console on sar-1 after the foil of docs/console.md, as a window of each width (and
+    height) shows it: PREFIX800.png, ...; with ``whole``, below 1100 px also the whole page
+    (PREFIX800-page.png), which scrolls there."""
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for width, height in widths.items():
+        page = browser.new_page(viewport={"width": width, "height": height})
+        ui = ConsolePage(page, url.rstrip("/"))
+        ui.open(f"#s={new_session(page, ui.base, 'sar-1')}")
+        ui.ask_by_clicking(SAR_1_FOIL)
+        page.mouse.move(0, 0)
+        page.wait_for_timeout(300)  # the maps redrawn to their width, the transitions over
+        written.append(out / f"{prefix}{width}.png")
+        page.screenshot(path=str(written[-1]))
+        if whole and width < 1100:
+            written.append(out / f"{prefix}{width}-page.png")
+            page.screenshot(path=str(written[-1]), full_page=True)
+        page.close()
+    return written
+
+
 def docs_screenshots(out: Path) -> list[Path]:
     """The screenshots of docs/console.md, from a real server on loopback."""
     sys.path.insert(0, str(Path(__file__).parent))
@@ -106,7 +135,7 @@ def docs_screenshots(out: Path) -> list[Path]:
                 written.append(path)
 
             shot("console-start.png")
-            ui.ask_by_clicking([("D1", "dumptruck1"), ("D1", "ambulance1"), ("D1", "firetruck1")])
+            ui.ask_by_clicking(SAR_1_FOIL)
             page.mouse.move(0, 0)
             shot("console-answer.png")
             shot("console-map.png", "#map-s")
@@ -130,6 +159,9 @@ def docs_screenshots(out: Path) -> list[Path]:
             page.goto(study)
             page.wait_for_selector("#assess-yes", timeout=30_000)
             shot("console-study.png")
+            page.close()
+            # 1280x800 is console-answer.png
+            written += width_screenshots(browser, server.url, out, widths={800: 800, 1920: 1080}, whole=False)
         browser.close()
     return written
 
@@ -140,6 +172,25 @@ def new_session(page: Any, base: str, scenario: str) -> str:
     return str(response.json()["id"])
 
 
-if __name__ == "__main__":
-    for path in docs_screenshots(Path(sys.argv[1] if len(sys.argv) > 1 else "docs/images")):
+def main(argv: list[str]) -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[1] if __doc__ else None)
+    parser.add_argument("out", nargs="?", default="docs/images", type=Path, help="folder of the PNG files")
+    parser.add_argument("--url", help="a console already running: only the three widths, from it")
+    parser.add_argument("--prefix", default="console-", help="name of the width shots before the width")
+    args = parser.parse_args(argv)
+    if args.url is None:
+        paths = docs_screenshots(args.out)
+    else:
+        sys.path.insert(0, str(Path(__file__).parent))
+        from console_support import chromium
+
+        with chromium() as browser:
+            paths = width_screenshots(browser, args.url, args.out, args.prefix)
+    for path in paths:
         print(path)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,87 +1,152 @@
-// The map of a plan: bounds, obstacles or the occupancy grid, task origins and destinations,
-// robot starts, and each robot's route along its real legs (and the tasks' own motion).
+// The map of a plan: bounds, obstacles or the occupancy grid, task origins and drop-offs, robot
+// starts, each robot's route along its real legs (and the tasks' own motion), and a legend.
+// Drawn in screen pixels at the figure's width (and again when that width changes), so that
+// markers and labels keep one readable size whatever the window; labels are placed so that
+// none covers another or a marker. On the map of S′, the legs S does not have stand out and
+// the legs of S that S′ drops are drawn as faint dashes.
 
-import { clear, s } from "./util.js";
+import { placeLabels } from "./labels.js";
+import { compareLegs, offsetPath } from "./routes.js";
 import { attachTip } from "./tooltip.js";
-import { robotTip, taskTip } from "./util.js";
+import { clear, h, robotTip, s, taskTip } from "./util.js";
 
-// Pixels in world units: labels and markers keep one size on the screen whatever the map's extent.
-function units(bounds) {
-  const [x0, y0, x1, y1] = bounds;
-  return Math.max(x1 - x0, y1 - y0) / 100;
-}
+const PX = {
+  pad: 7, // room around the bounds for the markers on the border
+  origin: 5.5, // radius of a task's origin
+  drop: 5, // half the side of a drop-off square
+  robot: 7, // half the size of a robot's triangle
+  spread: 15, // between the triangles of robots starting together
+  apart: 3, // between routes sharing a road
+  font: 12,
+  small: 11,
+};
 
-export function renderMap(figure, view) {
-  const { domain, solution, colours, onPick, selected, sessionId, caption } = view;
-  const [x0, y0, x1, y1] = domain.map.bounds;
-  const W = x1 - x0;
-  const H = y1 - y0;
-  const u = units(domain.map.bounds);
-  const X = (p) => p[0] - x0;
-  const Y = (p) => y1 - p[1]; // world y points up, SVG y down
-  const pts = (path) => path.map((p) => `${X(p).toFixed(2)},${Y(p).toFixed(2)}`).join(" ");
+let systemPlan = null; // the plan on the map of S, drawn first
+const views = new WeakMap(); // figure -> {view, width} last drawn
+const resized = typeof ResizeObserver === "function" ? new ResizeObserver(redrawResized) : null;
 
-  const pad = u * 3; // room for the labels of points on the border
-  const svg = s("svg", { viewBox: `${-pad} ${-pad} ${W + 2 * pad} ${H + 2 * pad}`, role: "group", "aria-label": caption,
-    preserveAspectRatio: "xMidYMid meet", class: "map-svg" });
-  svg.append(s("rect", { x: 0, y: 0, width: W, height: H, class: "free" }));
-  if (domain.map.kind === "grid") {
-    svg.append(s("image", { href: `/api/sessions/${sessionId}/map.png`, x: 0, y: 0, width: W, height: H,
-      preserveAspectRatio: "none", class: "grid" }));
-  }
-  for (const poly of domain.map.obstacles) svg.append(s("polygon", { points: pts(poly), class: "obstacle" }));
-  svg.append(s("rect", { x: 0, y: 0, width: W, height: H, class: "bounds", "stroke-width": u * 0.25 }));
-
-  // Routes first, so markers stay on top of them.
-  const feasible = solution && solution.feasible;
-  if (feasible) {
-    for (const robot of domain.robots) {
-      const plan = solution.robots[robot.name];
-      if (!plan || !plan.legs.length) continue;
-      const route = [];
-      for (const leg of plan.legs) {
-        route.push(...leg.path);
-        route.push(...solution.tasks[leg.to_task].path);
-      }
-      svg.append(s("polyline", { points: pts(route), class: "route", stroke: colours[robot.name],
-        "stroke-width": u * 0.55, dataset: { robot: robot.name } }));
+function redrawResized(entries) {
+  for (const entry of entries) {
+    const figure = entry.target;
+    const last = views.get(figure);
+    if (last && Math.abs(figure.clientWidth - last.width) >= 1) {
+      requestAnimationFrame(() => renderMap(figure, last.view));
     }
   }
+}
 
+// ``view``: domain, solution (null: the scene alone), reference (S, on the map of S′), colours,
+// onPick(kind, name), selected {robot, task}, sessionId, caption.
+export function renderMap(figure, view) {
+  const { domain, solution, colours, onPick, selected, sessionId, caption } = view;
+  if (figure.id === "map-s") systemPlan = solution;
+  // S′ is compared with S: the plan on the map of S unless the caller names another
+  const reference = view.reference !== undefined ? view.reference : figure.id === "map-f" ? systemPlan : null;
+  const [x0, y0, x1, y1] = domain.map.bounds;
+  const width = Math.round(figure.clientWidth) || 420; // a hidden figure: drawn again once shown
+  if (!views.has(figure) && resized) resized.observe(figure);
+  views.set(figure, { view, width });
+  const k = (width - 2 * PX.pad) / (x1 - x0);
+  const height = Math.round((y1 - y0) * k + 2 * PX.pad);
+  const X = (p) => PX.pad + (p[0] - x0) * k;
+  const Y = (p) => PX.pad + (y1 - p[1]) * k; // world y points up, SVG y down
+  const pts = (path) => path.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(" ");
+  const screen = (path) => path.map((p) => [X(p), Y(p)]);
+
+  const svg = s("svg", { viewBox: `0 0 ${width} ${height}`, width, height, role: "group", "aria-label": caption,
+    class: "map-svg", dataset: selected && selected.robot ? { pinned: selected.robot } : {} });
+  const [bx, by, bw, bh] = [PX.pad, PX.pad, width - 2 * PX.pad, height - 2 * PX.pad];
+  svg.append(s("rect", { x: bx, y: by, width: bw, height: bh, class: "free" }));
+  if (domain.map.kind === "grid") {
+    svg.append(s("image", { href: `/api/sessions/${sessionId}/map.png`, x: bx, y: by, width: bw, height: bh,
+      preserveAspectRatio: "none", class: "grid" }));
+  }
+  for (const poly of domain.map.obstacles) svg.append(s("polygon", { points: pts(screen(poly)), class: "obstacle" }));
+  svg.append(s("rect", { x: bx, y: by, width: bw, height: bh, class: "bounds" }));
+
+  const feasible = Boolean(solution && solution.feasible);
+  const diff = feasible && reference && reference.feasible;
+  svg.append(drawRoutes(domain, feasible ? solution : null, diff ? reference : null, colours, screen, pts));
+
+  // the tasks' own motion, origin to drop-off, under every marker
+  const motion = s("g", { class: "motions" });
+  for (const task of domain.tasks) {
+    if (!task.destination) continue;
+    const path = feasible ? solution.tasks[task.name].path : [task.origin, task.destination];
+    motion.append(s("polyline", { points: pts(screen(path)), class: "task-motion", dataset: { task: task.name } }));
+  }
+  svg.append(motion);
+
+  // markers, then the labels placed around them
+  const markers = [];
+  const labels = [];
+  const font = fontOf(figure);
+  const label = (id, anchor, text, size) => {
+    const w = measure(text, size, font) + 2;
+    labels.push({ id, anchor, w, h: Math.ceil(size * 1.3), text, size });
+  };
+  const box = (x, y, r) => ({ x: x - r, y: y - r, w: 2 * r, h: 2 * r });
+
+  const drops = dropOffs(domain);
+  for (const d of drops) {
+    const [x, y] = [X(d.at), Y(d.at)];
+    markers.push(box(x, y, PX.drop + 1));
+    label(d.id, { x, y, r: PX.drop + 1 }, `${d.tasks.join(", ")} drop-off`, PX.small);
+  }
+  for (const task of domain.tasks) {
+    const [x, y] = [X(task.origin), Y(task.origin)];
+    markers.push(box(x, y, PX.origin + 1));
+    label(`t:${task.name}`, { x, y, r: PX.origin + 1 }, task.name, PX.font);
+  }
+  const starts = spread(domain.robots, X, Y, bx + PX.robot, bx + bw - PX.robot);
+  for (const robot of domain.robots) {
+    const [x, y] = starts[robot.name];
+    markers.push(box(x, y, PX.robot));
+    label(`r:${robot.name}`, { x, y, r: PX.robot }, robot.name, PX.small);
+  }
+  // robots first (they crowd where they start), then the long drop-off names (placed late they
+  // end up far from their square), then the tasks' short names, which fit in any gap
+  const order = [...labels.filter((l) => l.id.startsWith("r:")), ...labels.filter((l) => l.id.startsWith("d:")),
+    ...labels.filter((l) => l.id.startsWith("t:"))];
+  const place = placeLabels(order, markers, { x: 1, y: 1, w: width - 2, h: height - 2 });
+  const text = (l, cls, fill) => {
+    const at = place[l.id];
+    const parts = [s("text", { x: (at.x + 1).toFixed(1), y: (at.y + l.size * 1.02).toFixed(1), "font-size": l.size,
+      class: `label ${cls}`, fill, text: l.text })];
+    if (at.leader) {
+      const { x1: lx1, y1: ly1, x2, y2 } = at.leader;
+      parts.unshift(s("line", { x1: lx1.toFixed(1), y1: ly1.toFixed(1), x2: x2.toFixed(1), y2: y2.toFixed(1), class: "leader",
+        stroke: fill || null }));
+    }
+    return parts;
+  };
+  const byId = Object.fromEntries(labels.map((l) => [l.id, l]));
+
+  for (const d of drops) {
+    const [x, y] = [X(d.at), Y(d.at)];
+    const g = s("g", { class: "drop-off", dataset: { tasks: d.tasks.join(" ") } });
+    g.append(s("rect", { x: x - PX.drop, y: y - PX.drop, width: 2 * PX.drop, height: 2 * PX.drop, class: "destination" }),
+      ...text(byId[d.id], "drop-label"));
+    attachTip(g, `Drop-off of ${d.tasks.join(", ")}: where ${d.tasks.length > 1 ? "their loads go" : "its load goes"}`);
+    svg.append(g);
+  }
   for (const task of domain.tasks) {
     const g = s("g", { class: "task", tabindex: 0, role: "button", "aria-label": `task ${task.name}`,
       dataset: { task: task.name } });
-    if (task.destination) {
-      const motion = feasible ? solution.tasks[task.name].path : [task.origin, task.destination];
-      g.append(s("polyline", { points: pts(motion), class: "task-motion", "stroke-width": u * 0.3,
-        "stroke-dasharray": `${u} ${u * 0.7}` }));
-      g.append(s("rect", { x: X(task.destination) - u * 1.1, y: Y(task.destination) - u * 1.1, width: u * 2.2,
-        height: u * 2.2, class: "destination", "stroke-width": u * 0.3 }));
-    }
-    g.append(s("circle", { cx: X(task.origin), cy: Y(task.origin), r: u * 1.7, class: "origin",
-      "stroke-width": u * 0.35 }));
-    const right = X(task.origin) > W - u * 10; // near the right border: the label goes to the left
-    g.append(s("text", { x: X(task.origin) + (right ? -u * 2.2 : u * 2.2), y: Y(task.origin) - u * 1.2,
-      "font-size": u * 3.6, class: "label", "text-anchor": right ? "end" : "start", "stroke-width": u * 0.8,
-      text: task.name }));
+    g.append(s("circle", { cx: X(task.origin), cy: Y(task.origin), r: PX.origin, class: "origin" }),
+      ...text(byId[`t:${task.name}`], "task-label"));
     if (selected && selected.task === task.name) g.classList.add("selected");
     attachTip(g, () => taskTip(domain, task.name, solution));
     if (onPick) bindPick(g, () => onPick("task", task.name));
     svg.append(g);
   }
-
-  const shift = spread(domain.robots, u);
   for (const robot of domain.robots) {
-    const [dx, line] = shift[robot.name];
-    const [cx, cy] = [X(robot.start) + dx, Y(robot.start)];
-    const r = u * 2.1;
+    const [cx, cy] = starts[robot.name];
+    const r = PX.robot;
     const g = s("g", { class: "robot", tabindex: 0, role: "button", "aria-label": `robot ${robot.name}`,
       dataset: { robot: robot.name } });
-    g.append(s("polygon", { points: `${cx},${cy - r} ${cx + r * 0.9},${cy + r * 0.7} ${cx - r * 0.9},${cy + r * 0.7}`,
-      fill: colours[robot.name], class: "start", "stroke-width": u * 0.3 }));
-    g.append(s("text", { x: X(robot.start), y: cy + r + u * 3.4 * (line + 1), "font-size": u * 3.2,
-      class: "label robot-label", "text-anchor": "middle", "stroke-width": u * 0.8, fill: colours[robot.name],
-      text: robot.name }));
+    g.append(s("polygon", { points: `${cx},${cy - r} ${cx + r * 0.95},${cy + r * 0.75} ${cx - r * 0.95},${cy + r * 0.75}`,
+      fill: colours[robot.name], class: "start" }), ...text(byId[`r:${robot.name}`], "robot-label", colours[robot.name]));
     if (selected && selected.robot === robot.name) g.classList.add("selected");
     attachTip(g, () => robotTip(domain, robot.name));
     if (onPick) bindPick(g, () => onPick("robot", robot.name));
@@ -89,24 +154,139 @@ export function renderMap(figure, view) {
   }
 
   if (solution && !solution.feasible) {
-    svg.append(s("text", { x: u * 2, y: u * 6, "font-size": u * 5, class: "infeasible", "stroke-width": u,
-      text: "infeasible" }));
+    svg.append(s("text", { x: bx + 8, y: by + 22, "font-size": 16, class: "infeasible", text: "infeasible" }));
   }
-  clear(figure).append(svg);
+  clear(figure).append(svg, legend());
+  highlight();
 }
 
-// Robots that start (nearly) together: their triangles side by side, their names one under another.
-function spread(robots, u) {
-  const out = {};
-  const groups = [];
-  for (const r of robots) {
-    const near = groups.find((g) => Math.hypot(g[0].start[0] - r.start[0], g[0].start[1] - r.start[1]) < u * 4);
-    if (near) near.push(r);
-    else groups.push([r]);
+function drawRoutes(domain, solution, reference, colours, screen, pts) {
+  const layer = s("g", { class: "routes" });
+  if (!solution) return layer;
+  const n = domain.robots.length;
+  const ghosts = [];
+  const lines = [];
+  domain.robots.forEach((robot, i) => {
+    const d = (i - (n - 1) / 2) * PX.apart;
+    for (const leg of compareLegs(solution, reference, robot.name)) {
+      const points = pts(offsetPath(screen(leg.path), d));
+      const data = { robot: robot.name, task: leg.task };
+      if (leg.state === "ghost") {
+        ghosts.push(s("polyline", { points, class: "route ghost", stroke: colours[robot.name], dataset: data }));
+      } else {
+        // a white casing under each line: where routes cross or share a road, each stays whole
+        lines.push(s("polyline", { points, class: "casing", dataset: data }),
+          s("polyline", { points, class: `route ${leg.state}`, stroke: colours[robot.name], dataset: data }));
+      }
+    }
+  });
+  layer.append(...ghosts, ...lines);
+  return layer;
+}
+
+// One drop-off per place, naming every task whose load goes there.
+function dropOffs(domain) {
+  const out = [];
+  for (const task of domain.tasks) {
+    if (!task.destination) continue;
+    const same = out.find((d) => d.at[0] === task.destination[0] && d.at[1] === task.destination[1]);
+    if (same) same.tasks.push(task.name);
+    else out.push({ id: `d:${out.length}`, at: task.destination, tasks: [task.name] });
   }
-  for (const g of groups) g.forEach((r, i) => { out[r.name] = [(i - (g.length - 1) / 2) * u * 3.4, i]; });
   return out;
 }
+
+// Robots that start (nearly) together on the screen: their triangles side by side.
+function spread(robots, X, Y, left, right) {
+  const groups = [];
+  for (const r of robots) {
+    const [x, y] = [X(r.start), Y(r.start)];
+    const near = groups.find((g) => Math.hypot(g.x - x, g.y - y) < PX.spread);
+    if (near) near.members.push(r.name);
+    else groups.push({ x, y, members: [r.name] });
+  }
+  const out = {};
+  for (const g of groups) {
+    // the row of triangles kept inside the bounds
+    const half = ((g.members.length - 1) / 2) * PX.spread;
+    const x = Math.min(Math.max(g.x, left + half), right - half);
+    g.members.forEach((name, i) => { out[name] = [x + (i - (g.members.length - 1) / 2) * PX.spread, g.y]; });
+  }
+  return out;
+}
+
+// --- text sizes ---------------------------------------------------------------------
+let canvas = null;
+function measure(text, size, family) {
+  canvas = canvas || document.createElement("canvas").getContext("2d");
+  canvas.font = `600 ${size}px ${family}`;
+  return Math.ceil(canvas.measureText(text).width);
+}
+
+function fontOf(node) {
+  return getComputedStyle(node).fontFamily || "sans-serif";
+}
+
+// --- the legend -----------------------------------------------------------------------
+const ICONS = {
+  origin: () => s("circle", { cx: 9, cy: 7, r: 4.5, class: "origin" }),
+  drop: () => s("rect", { x: 5, y: 3, width: 8, height: 8, class: "destination" }),
+  start: () => s("polygon", { points: "9,1.5 14.5,11.5 3.5,11.5", class: "start", fill: "#5d6d7e" }),
+  route: () => s("polyline", { points: "1,9 8,5 17,7", class: "route plain", stroke: "#5d6d7e" }),
+  motion: () => s("polyline", { points: "1,7 17,7", class: "task-motion" }),
+  obstacle: () => s("rect", { x: 2, y: 2, width: 14, height: 10, class: "obstacle" }),
+  new: () => s("polyline", { points: "1,9 8,5 17,7", class: "route new", stroke: "#5d6d7e" }),
+  same: () => s("polyline", { points: "1,9 8,5 17,7", class: "route same", stroke: "#5d6d7e" }),
+  ghost: () => s("polyline", { points: "1,9 8,5 17,7", class: "route ghost", stroke: "#5d6d7e" }),
+};
+
+// The same on both maps (they share every symbol), so that either explains the other.
+function legend() {
+  const items = [["origin", "task"], ["drop", "drop-off"], ["start", "robot start"], ["route", "route (robot's colour)"],
+    ["motion", "load carried"], ["obstacle", "obstacle"]];
+  const foil = [["new", "leg new in S′"], ["same", "leg as in S"], ["ghost", "leg of S that S′ drops"]];
+  const list = (entries) => h("ul", {}, ...entries.map(([icon, text]) => h("li", {},
+    s("svg", { width: 18, height: 14, viewBox: "0 0 18 14", "aria-hidden": "true" }, ICONS[icon]()), text)));
+  return h("figcaption", { class: "map-legend" }, list(items),
+    h("div", { class: "foil-key" }, h("span", { text: "On S′:" }), list(foil)),
+    h("p", { class: "hint", text: "Point at a robot, its route or its row: its route stands out." }));
+}
+
+// --- one robot's route picked out -------------------------------------------------------
+// The robot under the pointer (a marker, a route, a side-list row, a matrix cell, a Gantt row),
+// else the one with keyboard focus, else the one selected on the map, is drawn strong on both
+// maps and every other route faint.
+let pointed = null;
+let focused = null;
+
+function robotOf(target) {
+  if (!(target instanceof Element)) return null;
+  const tagged = target.closest("[data-robot]");
+  if (tagged) return tagged.dataset.robot;
+  if (target.matches(".gantt-svg .row-label")) return target.textContent;
+  const bar = target.closest(".gantt-svg [data-bar]"); // "firetruck1, D2, 29.6 to 38.0 min"
+  if (bar) return bar.dataset.bar.split(",")[0];
+  return null;
+}
+
+function highlight() {
+  for (const svg of document.querySelectorAll("svg.map-svg")) {
+    const name = pointed || focused || svg.dataset.pinned || null;
+    const mine = name ? [...svg.querySelectorAll(".routes [data-robot]")].filter((n) => n.dataset.robot === name) : [];
+    svg.classList.toggle("focusing", mine.length > 0);
+    for (const node of svg.querySelectorAll(".routes [data-robot], .robot")) {
+      node.classList.toggle("focus", mine.length > 0 && node.dataset.robot === name);
+    }
+  }
+}
+
+document.addEventListener("mouseover", (e) => {
+  const name = robotOf(e.target);
+  if (name !== pointed) { pointed = name; highlight(); }
+});
+document.documentElement.addEventListener("mouseleave", () => { pointed = null; highlight(); });
+document.addEventListener("focusin", (e) => { focused = robotOf(e.target); highlight(); });
+document.addEventListener("focusout", () => { focused = null; highlight(); });
 
 function bindPick(node, pick) {
   node.addEventListener("click", pick);
