@@ -21,7 +21,7 @@ checks two things, with code of its own (no explainer view, no comparator):
 | metres (``distance``) | kilometres with 1 or 2 decimals: ``3.8``, ``3.82`` |
 | fractions (changes) | percent without decimals: ``42`` (of 0.42) |
 | ``threshold`` | percent, ``%g`` or no decimals: ``10`` |
-| ``entry`` | ``%g`` (vector entries, requirements); a speed also with 1 decimal: ``7.0`` |
+| ``entry`` | ``%g`` (traits, requirements); a speed also with 1 decimal, ``7.0``, and in km/h, ``25`` |
 | ``coordinate``, ``provided``, ``factor``, ``cause`` | ``%g`` |
 | ``allocation_changes`` | an integer |
 
@@ -90,7 +90,7 @@ def formats(c: Claim) -> set[str]:
     if c.quantity == "threshold":
         return {f"{v * 100:g}", f"{v * 100:.0f}"}
     if c.quantity == "entry":
-        return {f"{v:g}", f"{v:.1f}"} if (c.subject or "").endswith(".speed") else {f"{v:g}"}
+        return {f"{v:g}", f"{v:.1f}", f"{v * 3.6:.0f}"} if (c.subject or "").endswith(".speed") else {f"{v:g}"}
     if c.quantity == "allocation_changes":
         return {f"{v:.0f}"}
     return {f"{v:g}"}

@@ -15,6 +15,7 @@ from cemrs_core.plugin.manager import KINDS, Plugins
 if TYPE_CHECKING:  # a command imports the models, solvers and templates it runs, when it runs
     from cemrs_core.domain import Domain
     from cemrs_core.explanation import Explanation
+    from cemrs_core.plugin.protocols import Renderer
     from cemrs_core.plugin.session import Session
     from cemrs_core.solution import Solution
 
@@ -63,8 +64,19 @@ def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
     if s.format == "json":
         click.echo(dumps(plan_json(scenario, work.planner_name, solution, s.no_timings, domain)))
     else:
-        click.echo(plan_text(domain, solution))
+        click.echo(plan_text(domain, solution, plan_renderer(plugins, s)))
         click.echo(f"cemrs: planned in {solution.stats.get('plan_seconds', 0.0):.2f} s", err=True)
+
+
+def plan_renderer(plugins: Plugins, s: Settings) -> Renderer:
+    """The chosen pack for ``cemrs plan``'s text; the English pack words what it lacks."""
+    from cemrs_core.errors import PluginError
+
+    try:
+        fallback = plugins.template_pack("en") if s.templates != "en" else None
+    except PluginError:
+        fallback = None
+    return plugins.renderer(s.templates, s.template_dir, fallback)
 
 
 @click.command("explain")
@@ -101,6 +113,10 @@ def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **val
             first, more = checked["mismatches"][0], len(checked["mismatches"]) - 1
             click.echo(f"cemrs: the explanation does not verify: {first}" + (f" (and {more} more)" if more else ""),
                        err=True)
+        elif checked:  # beside the mismatch line's place: stdout stays the answer alone
+            n = len(result.claims)
+            click.echo(f"cemrs: the explanation verifies: {n} {'claim' if n == 1 else 'claims'} re-derived from "
+                       "D, S and S', and every number in the text is one of them", err=True)
 
 
 def verified(domain: Domain, system: Solution, result: Explanation, threshold: float) -> dict[str, Any]:

@@ -53,6 +53,7 @@ def explain_json(scenario: str, planner: str, threshold: float, e: Explanation, 
         "infeasibility": [i.model_dump(mode="json", by_alias=True) for i in e.causes],
         "factors": [f.to_json() for f in e.factors],
         "text": e.text,
+        "segments": [s.to_json() for s in e.segments],
         "revealed": [r.model_dump() for r in e.revealed],
         "claims": [c.model_dump() for c in e.claims],
         "notes": list(e.notes),
@@ -70,32 +71,59 @@ def _min(seconds: float) -> str:
     return f"{seconds / 60:6.1f}"
 
 
-def plan_text(domain: Domain, solution: Solution) -> str:
+def plan_values(domain: Domain, solution: Solution) -> dict[str, Any]:
+    """What a pack's ``plan`` template receives (docs/template-packs.md): the rows of the task
+    table with the widths of their longest task and team, the routes, the Gantt chart's rows."""
     from cemrs_core.explanation import describe_cause_in
 
-    lines: list[str] = [f"Scenario: {domain.name}"]
+    ordered = sorted(solution.tasks.items(), key=lambda kv: (kv[1].start, kv[0]))
+    rows: list[dict[str, Any]] = [{"task": task, "team": list(solution.allocation[task]), "start": tp.start,
+                                   "finish": tp.finish, "duration": tp.duration} for task, tp in ordered]
+    routes = []
+    for robot in domain.robots:
+        rp = solution.robots.get(robot.name)
+        legs = [{"task": leg.to_task, "km": leg.length / 1000} for leg in rp.legs] if rp and rp.route else []
+        routes.append({"robot": robot.name, "idle": not legs, "legs": legs,
+                       "done": rp.makespan if rp is not None else 0.0})
+    chart = gantt(domain, solution, legend=False) if solution.feasible else ""
+    return {
+        "name": domain.name, "feasible": solution.feasible, "makespan": solution.makespan,
+        "causes": [describe_cause_in(domain, c) for c in solution.causes],
+        "rows": rows, "routes": routes,
+        "width": {"task": max([0, *(len(task) for task, _ in ordered)]),
+                  "team": max([0, *(len(", ".join(solution.allocation[task])) for task, _ in ordered)])},
+        "gantt": chart.splitlines(), "gantt_indent": max([0, *(len(r.name) for r in domain.robots)]) + 2,
+    }
+
+
+def plan_text(domain: Domain, solution: Solution, renderer: Renderer | None = None) -> str:
+    """The plan as the terminal shows it: the pack's ``plan`` template when it has one."""
+    has = getattr(renderer, "has", None)
+    if renderer is not None and callable(has) and has("plan"):
+        return renderer.render("plan", **plan_values(domain, solution))
+    v = plan_values(domain, solution)
+    lines: list[str] = [f"Scenario: {v['name']}"]
     if not solution.feasible:
         lines.append("No feasible plan:")
-        for cause in solution.causes:
-            lines.append("  * " + describe_cause_in(domain, cause))
+        lines += ["  * " + c for c in v["causes"]]
         return "\n".join(lines)
     assert solution.makespan is not None
     lines.append("")
-    width = max([4, *(len(t) for t in solution.tasks)])
-    lines.append(f"{'task':<{width}}  {'coalition':<32} {'start':>6} {'finish':>6} {'min':>6}")
-    for task, tp in sorted(solution.tasks.items(), key=lambda kv: (kv[1].start, kv[0])):
-        team = ", ".join(solution.allocation[task])
-        lines.append(f"{task:<{width}}  {team:<32} {_min(tp.start)} {_min(tp.finish)} {_min(tp.duration)}")
+    width, team_w = max(4, v["width"]["task"]), max(len("coalition"), v["width"]["team"])
+    lines.append(f"{'task':<{width}}  {'coalition':<{team_w}} {'start':>6} {'finish':>6} {'min':>6}")
+    for r in v["rows"]:
+        team = ", ".join(r["team"])
+        lines.append(f"{r['task']:<{width}}  {team:<{team_w}} {_min(r['start'])} {_min(r['finish'])} "
+                     f"{_min(r['duration'])}")
     lines.append("(times in minutes from the start)")
     lines.append("")
     lines.append("Routes:")
-    for robot in domain.robots:
-        rp = solution.robots.get(robot.name)
-        if rp is None or not rp.route:
-            lines.append(f"  {robot.name}: idle")
+    for route in v["routes"]:
+        if route["idle"]:
+            lines.append(f"  {route['robot']}: idle")
             continue
-        hops = " -> ".join(f"{leg.to_task} ({leg.length / 1000:.2f} km)" for leg in rp.legs)
-        lines.append(f"  {robot.name}: {hops}; done at {rp.makespan / 60:.1f} min")
+        hops = " -> ".join(f"{leg['task']} ({leg['km']:.2f} km)" for leg in route["legs"])
+        lines.append(f"  {route['robot']}: {hops}; done at {route['done'] / 60:.1f} min")
     lines.append("")
     lines.append(gantt(domain, solution))
     lines.append("")
@@ -103,8 +131,9 @@ def plan_text(domain: Domain, solution: Solution) -> str:
     return "\n".join(lines)
 
 
-def gantt(domain: Domain, solution: Solution, width: int = 60) -> str:
-    """One row per robot: '~' travelling, task initial while working, '.' waiting/idle."""
+def gantt(domain: Domain, solution: Solution, width: int = 60, legend: bool = True) -> str:
+    """One row per robot: '~' travelling, task initial while working, '.' waiting/idle;
+    ``legend``: a last row saying so (a pack's ``plan`` template words its own)."""
     span = solution.makespan or 0.0
     if span <= 0:
         return ""
@@ -123,5 +152,6 @@ def gantt(domain: Domain, solution: Solution, width: int = 60) -> str:
             for c in range(math.floor(tp.start * scale), min(width, math.ceil(tp.finish * scale))):
                 cells[c] = mark
         rows.append(f"{robot.name:<{name_w}}  {''.join(cells)}")
-    rows.append(f"{'':<{name_w}}  (~ travel, letter = first letter of the task, . waiting or idle)")
+    if legend:
+        rows.append(f"{'':<{name_w}}  (~ travel, letter = first letter of the task, . waiting or idle)")
     return "\n".join(rows)

@@ -36,7 +36,12 @@ def test_every_foil_kind_runs(cli):
         lines = out.stdout.splitlines()
         assert lines[0].startswith("Q: ")
         body = "\n".join(lines[1:])
-        assert body.startswith("User's solution ") or body == "Error in foil. Cannot Run", (foil, body)
+        # the operator's wording: how your plan compares, or in a plain sentence why there is none
+        # ... a repaired S' is not the plan asked for, and is not called "your plan"
+        assert (body.startswith(("Your plan takes ", "The closest feasible plan that answers your question takes "))
+                or body.startswith("No feasible plan answers this question, so CMAoE has nothing to compare")), \
+            (foil, body)
+        assert "Error in foil" not in body
 
 
 def test_json_gives_the_foil_solution_distance_differences_and_text(cli):
@@ -63,7 +68,11 @@ def test_json_gives_the_foil_solution_distance_differences_and_text(cli):
     for f in data["factors"]:
         if f["kind"] == "task_time":
             assert f["foil"] == foil["tasks"][f["subject"]]["duration"]
-    assert data["text"].startswith("User's solution is ")
+    diff = foil["makespan"] - data["system"]["makespan"]
+    repaired = any(c["by"] == "repair" for c in details["changes"])
+    subject = "The closest feasible plan that answers your question" if repaired else "Your plan"
+    assert data["text"].startswith(f"{subject} takes {abs(diff) / 60:.1f} min {'longer' if diff > 0 else 'less'} "
+                                   "than the system's: ")
     assert data["stats"]["search"] == "exact" and "explain_seconds" not in data["stats"]
     again = cli(*args)
     assert again.stdout == out.stdout  # same input and seed: byte-identical
@@ -74,7 +83,8 @@ def test_json_when_nothing_satisfies_the_foil(cli):
     assert out.returncode == 0, out.stderr
     data = json.loads(out.stdout)
     assert data["foil_solution"] is None and data["feasible"] is False
-    assert data["text"] == "Error in foil. Cannot Run"
+    assert data["text"] == ("No feasible plan answers this question, so CMAoE has nothing to compare with the "
+                            "system's plan: the orders you ask for and the task network form a cycle, C1 -> H1 -> C1.")
     assert any(r["kind"] == "precedence" for r in data["infeasibility"])
 
 

@@ -53,7 +53,10 @@ def test_repair_explanation(sar1, context):
 
 
 def parse_table(text: str) -> tuple[str, list[dict[str, tuple[list[str], str]]], list[str]]:
-    lines = text.splitlines()
+    head, caption, *lines = text.splitlines()
+    assert caption in ("How much less (Decrease) or more (Increase) time each robot's tasks take in your plan:",
+                       "How much less (Decrease) or more (Increase) time each robot's tasks take in it:")
+    lines = [head, *lines]
     robots = lines[1].split()[1:]
     cells = []
     for line in lines[2:4]:
@@ -63,7 +66,7 @@ def parse_table(text: str) -> tuple[str, list[dict[str, tuple[list[str], str]]],
     for i in range(len(robots)):
         col = {}
         for row, cell in zip(("decrease", "increase"), (cells[0][i], cells[1][i]), strict=True):
-            m = re.fullmatch(r"(.+) \((\d+\.\d\d) min\.\)", cell)
+            m = re.fullmatch(r"(.+) \((\d+\.\d\d) min\)", cell)
             col[row] = ([t.strip() for t in m.group(1).split(",")], m.group(2)) if m else ([], "-")
         columns.append(col)
     return lines[0], columns, robots
@@ -87,8 +90,13 @@ def test_table_numbers_are_the_differences_of_the_two_solutions(sar1, context, m
     assert foil is not None and foil.makespan is not None and system.makespan is not None
     diff = foil.makespan - system.makespan
     head, columns, robots = parse_table(e.text)
-    word = "longer" if diff > 0 else "shorter"
-    assert head == f"User's solution is {abs(diff) / 60:.2f} min. {word} described by the table:"
+    word = "longer" if diff > 0 else "less"
+    # S' is "your plan" only when the search did not repair the question's allocation
+    repaired = any(c["by"] == "repair" for c in e.details["changes"])
+    subject = "The closest feasible plan that answers your question" if repaired else "Your plan"
+    assert head == (f"{subject} takes {abs(diff) / 60:.1f} min {word} than the system's: "
+                    f"{foil.makespan / 60:.1f} against {system.makespan / 60:.1f} min.")
+    assert e.text.splitlines()[1].endswith("take in it:" if repaired else "take in your plan:")
     delta = {t: foil.task_time(t) - system.task_time(t) for t in foil.tasks}
     expected_robots = [r.name for r in domain.robots
                        if any(abs(delta[t]) > 1e-6 for t in foil.allocation if r.name in foil.allocation[t])]
@@ -113,22 +121,21 @@ def test_nothing_of_the_domain_is_revealed(sar1, context):
 
 def test_cannot_run(sar1, context):
     e = explain(sar1, context, [Why(robot="ambulance1", task="H1")])
-    assert e.text == "Error in foil. Cannot Run"
+    assert e.text == ("No feasible plan answers this question, so CMAoE has nothing to compare with the system's "
+                      "plan: no team your question allows covers H1.")
     assert e.foil_solution is None and not e.feasible and e.factors == []
     assert e.details["distance"] is None and e.details["table"] is None
     assert any(r.kind in ("trait_deficit", "empty_coalition") and r.task == "H1" for r in e.causes)
     assert "stretcher" in e.details["no_solution_reason"]
     order = explain(sar1, context, [Order(first="H2", second="C1")])
-    assert order.text == "Error in foil. Cannot Run"
+    assert order.text.startswith("No feasible plan answers this question, so CMAoE has nothing to compare with the "
+                                 "system's plan: the orders you ask for and the task network form a cycle, ")
 
 
 def test_bounded_search_says_so(sar1, context):
     e = explain(sar1, context, [Why(robot="dumptruck1", task="D3")], CmaoeOptions(max_schedules=1))
-    assert e.text.splitlines() == [
-        "Error in foil. Cannot Run",
-        "(no feasible solution satisfying the foil was found before the search stopped: "
-        "max_schedules=1 reached)",
-    ]
+    assert e.text == ("CMAoE found no feasible plan that answers this question before its search stopped "
+                      "(max_schedules=1 reached), so it has nothing to compare with the system's plan.")
     assert e.stats["search"] == "bounded" and e.details["proven_minimal"] is False
 
 
@@ -139,7 +146,8 @@ def test_notes_and_nothing_new(sar1, context):
     assert e.notes == ["ambulance1 is not assigned to D3"]
     assert e.details["distance"] == 0 and e.foil_solution is not None
     assert e.foil_solution.allocation == system.allocation
-    assert e.text == "User's solution takes as long as the system's; no task takes a different time."
+    assert e.text == (f"Your plan takes as long as the system's ({system.makespan / 60:.1f} min).\n"
+                      "No task takes a different time.")
 
 
 def test_infeasible_system_is_an_error(sar1, context):

@@ -35,10 +35,13 @@ def renderer():
     return Plugins.load().renderer("en")
 
 
-def render(renderer, table, bound=None):
-    """The text of the en pack with the values the explainer passes."""
+def render(renderer, table, bound=None, style="paper"):
+    """The text of the en pack with the values the explainer passes (Table III's wording
+    unless ``style`` says otherwise)."""
     return renderer.render("cmaoe_explanation", table=table, bound=bound, distance=None,
-                           proven_minimal=True, foil=[], questions=[], notes=[])
+                           proven_minimal=True, foil=[], questions=["Why is H1 done by ambulance1?"], notes=[],
+                           style=style, why=None if table is not None else {"kind": "coverage", "task": "H1"},
+                           repaired=False)
 
 
 def test_columns_list_each_robots_tasks_in_the_foil_solution():
@@ -91,3 +94,15 @@ def test_factors_are_the_objective_differences():
 
 def test_cannot_run(renderer):
     assert render(renderer, None) == "Error in foil. Cannot Run"
+
+
+def test_the_operators_wording_states_both_makespans_and_a_plain_reason(renderer):
+    text = render(renderer, objective_table(DOMAIN, SYSTEM, FOIL), style="detailed")
+    assert text.splitlines()[:2] == [
+        "Your plan takes 16.7 min longer than the system's: 62.3 against 45.5 min.",
+        "How much less (Decrease) or more (Increase) time each robot's tasks take in your plan:",
+    ]
+    assert "min.)" not in text and "(11.07 min)" in text
+    assert render(renderer, None, style="detailed") == (
+        "No feasible plan answers this question, so CMAoE has nothing to compare with the system's plan: "
+        "no team your question allows covers H1.")

@@ -43,10 +43,8 @@ def test_out_of_time_before_the_direct_application_is_a_refusal_naming_the_limit
 
 def test_out_of_time_in_the_search_is_a_bounded_answer() -> None:
     e = answer(quick=1)  # the direct application, then a slow repair
-    assert e.text.splitlines() == [
-        "Error in foil. Cannot Run",
-        "(no feasible solution satisfying the foil was found before the search stopped: time_limit=1.5 s reached)",
-    ]
+    assert e.text == ("CMAoE found no feasible plan that answers this question before its search stopped "
+                      "(time_limit=1.5 s reached), so it has nothing to compare with the system's plan.")
     assert e.stats["search"] == "bounded" and e.stats["bound_reason"] == "time_limit=1.5 s reached"
     assert e.details["proven_minimal"] is False and e.stats["candidates_scheduled"] == 2
 

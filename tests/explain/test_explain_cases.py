@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import copy
 import math
+import re
 from collections.abc import Sequence
 
 import pytest
@@ -50,24 +51,29 @@ def test_a_coalition_short_of_several_traits_names_each_with_required_and_provid
         TraitDeficit(task="D3", trait="capacity", required=4200, provided=2500, coalition=["ambulance1"]),
         TraitDeficit(task="D3", trait="forklift", required=1, provided=0, coalition=["ambulance1"]),
     ]
-    assert ("    * ambulance([2500, 1, 1, 0]) cannot work D3([4200, 0, 0, 1]) (ambulance1): lacks capacity "
-            "(required 4200, provided 2500) and forklift (required 1, provided 0)") in e.text.splitlines()
-    assert "(vectors: capacity, stretcher, arm, forklift)" in e.text
+    # the task's needs and what the team brings, each trait by name and amount, then who brings it
+    assert ("  D3 needs capacity 4200 and a forklift, but your team brings only capacity 2500 and "
+            "no forklift:") in e.text.splitlines()
+    assert "    ambulance1 (an ambulance): capacity 2500, a stretcher and an arm." in e.text.splitlines()
+    assert "vectors" not in e.text and "[" not in e.text
 
 
 def test_a_task_left_without_robots_is_named_with_its_requirement() -> None:
     task, robot = single_tasks(SAR1, plan(SAR1))[0]
     e = explain(SAR1, [f"{robot} -/-> {task}"])
     assert e.causes == [EmptyCoalition(task=task)]
-    req = "[" + ", ".join(f"{v:g}" for v in SAR1.Y[SAR1.task_index[task]]) + "]"
-    assert f"    * nobody is assigned to {task}({req})" in e.text.splitlines()
+    needs = [f"{u} {v:g}" if u == "capacity" else f"a{'n' if u[0] in 'aeiou' else ''} {u}"
+             for u, v in zip(SAR1.traits, SAR1.Y[SAR1.task_index[task]], strict=True) if v > 0]
+    wording = ", ".join(needs[:-1]) + " and " + needs[-1] if len(needs) > 1 else needs[0]
+    assert (f"  {task} would have nobody: {robot} was its only robot. {task} needs {wording}."
+            in e.text.splitlines())
 
 
 def test_an_order_against_the_task_network_names_the_pair() -> None:
     e = explain(SAR1, ["why is C1 before H1"])
     assert not e.feasible
     assert e.causes == [PrecedenceViolation(before="C1", after="H1")]
-    assert "H1 cannot come before C1: the task network requires C1 to finish before H1 starts" in e.text
+    assert "  H1 cannot come before C1: the task network has C1 finish before H1 starts." in e.text.splitlines()
 
 
 def test_two_orders_that_contradict_each_other_are_a_foil_error_naming_both() -> None:
@@ -100,14 +106,15 @@ def test_a_robot_that_cannot_reach_a_task_is_named_with_both_points(foil: str) -
     motion = [c for c in e.causes if isinstance(c, NoMotionPlan)]
     assert motion and motion[0].robot == "arm1" and motion[0].to == (85.0, 85.0)
     start = list(motion[0].from_)
-    assert f"arm1 has no motion plan from [{start[0]:g}, {start[1]:g}] to [85, 85] (B)" in e.text
+    assert f"arm1 cannot reach B: the map has no route from ({start[0]:g}, {start[1]:g}) to (85, 85)." in e.text
 
 
 def test_every_cause_of_several_questions_is_listed() -> None:
     e = explain(SAR1, ["D3: dumptruck1 => ambulance1", "why is C1 before H1"])
     kinds = [c.kind for c in e.causes]
     assert kinds == ["trait_deficit", "trait_deficit", "precedence"]
-    assert "cannot work D3" in e.text and "H1 cannot come before C1" in e.text
+    assert "D3 needs capacity 4200 and a forklift, but your team brings only" in e.text
+    assert "H1 cannot come before C1" in e.text
 
 
 # --- feasible foils -----------------------------------------------------------------
@@ -119,7 +126,7 @@ def test_several_questions_make_one_foil_allocation() -> None:
                                                       key=SAR1.robot_index.__getitem__)
     assert "firetruck2" in e.foil_solution.allocation["D3"]
     assert [f.subject for f in e.factors if f.kind == "allocation"] == ["D1", "D3"]
-    assert len(lines(e.text, r"can work (D1|D3)\(")) == 2
+    assert [m.group(1) for m in lines(e.text, r"^(D1|D3) needs ")] == ["D1", "D3"]
 
 
 def test_z_boundary_a_change_just_under_and_just_over() -> None:
@@ -131,8 +138,9 @@ def test_z_boundary_a_change_just_under_and_just_over() -> None:
     over = explain(SAR1, ["dumptruck1 -> D1"], threshold=c * (1 + 1e-6))
     assert factor(under, "robot_makespan", robot.subject).critical
     assert not factor(over, "robot_makespan", robot.subject).critical
-    assert lines(under.text, rf"^\s+\* {robot.subject} takes {pct(c)} ")
-    assert not lines(over.text, rf"^\s+\* {robot.subject} ")
+    done = rf"^  {robot.subject} is done {robot.system / 60:.1f} -> {robot.foil / 60:.1f} min$"
+    assert lines(under.text, done)
+    assert not lines(over.text, rf"^  {robot.subject} ")
     # allocation factors stay critical whatever Z
     assert all(f.critical for f in over.factors if f.kind == "allocation")
 
@@ -157,7 +165,8 @@ def test_a_robot_whose_tasks_all_go_to_another_becomes_idle() -> None:
     assert e.feasible
     idle = factor(e, "robot_makespan", robot)
     assert idle.system > 0 and idle.foil == 0.0 and idle.change == -1.0 and idle.critical
-    assert f"    * {robot} becomes idle: {idle.system / 60:.2f} minutes -> no task" in e.text.splitlines()
+    assert (f"  {robot} has no task in your plan (in the system's it is done at {idle.system / 60:.1f} min)"
+            in e.text.splitlines())
 
 
 def test_a_robot_without_work_in_s_becomes_busy() -> None:
@@ -170,7 +179,8 @@ def test_a_robot_without_work_in_s_becomes_busy() -> None:
     busy = factor(e, "robot_makespan", "truck2")
     assert busy.system == 0.0 and busy.foil > 0 and busy.infinite and busy.critical
     assert busy.to_json()["change"] is None and busy.to_json()["infinite"] is True
-    assert f"    * truck2 becomes busy: no task -> {busy.foil / 60:.2f} minutes" in e.text.splitlines()
+    assert (f"  truck2 gets work in your plan: done at {busy.foil / 60:.1f} min (no task in the system's)"
+            in e.text.splitlines())
 
 
 def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
@@ -200,9 +210,10 @@ def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
     assert e.feasible and e.details["better_than_system"]
     span = factor(e, "makespan")
     assert span.foil < span.system
-    assert (f"User's solution takes {pct(span.change or 0)} less time: {span.system / 60:.2f} "
-            f"minutes -> {span.foil / 60:.2f} minutes") in e.text
-    assert "better than the system's solution: the planner's solution is not optimal" in e.text
+    # the lead says the planner missed it, and by how much, before anything else
+    assert e.text.splitlines()[0] == (
+        f"The planner missed a better plan: yours takes {(span.system - span.foil) / 60:.1f} min "
+        f"({pct(span.change or 0)}) less ({span.foil / 60:.1f} against {span.system / 60:.1f} min).")
 
 
 def test_an_order_foil_can_be_equivalent_within_z() -> None:
@@ -215,7 +226,8 @@ def test_an_order_foil_can_be_equivalent_within_z() -> None:
         if e.details["equivalent_within_threshold"]:
             found.append(e)
     assert found
-    assert "The two solutions are equivalent within Z = 1000%" in found[0].text
+    assert found[0].text.splitlines()[0].endswith(", within the 1000% threshold.")
+    assert "Nothing else changes by more than the 1000% threshold." in found[0].text
     assert not any(f.critical for f in found[0].factors)
 
 
@@ -226,7 +238,8 @@ def test_a_foil_that_asks_nothing_new_is_answered_as_such() -> None:
     assert e.feasible and e.factors == [] and e.causes == []
     assert e.foil_solution == system and e.details["case"] == "nothing_new"
     assert e.notes == [f"{robot} is already assigned to {task}"]
-    assert e.text.startswith(f"The foil asks nothing new: {robot} is already assigned to {task}.")
+    assert e.text == (f"Your questions ask for what the system's plan already does: {robot} already does "
+                      f"{task}. Your plan is the system's plan ({system.makespan / 60:.1f} min).")
     before = min(system.tasks, key=lambda n: system.tasks[n].finish)
     after = max(system.tasks, key=lambda n: system.tasks[n].start)
     e = explain(SAR1, [f"{after} < {before}"])  # asks `before` first: it already is
@@ -237,7 +250,8 @@ def test_a_question_that_asks_nothing_new_beside_others_is_noted() -> None:
     task, robot = single_tasks(SAR1, plan(SAR1))[0]
     e = explain(SAR1, [f"{robot} -> {task}", "dumptruck1 -> D1"])
     assert e.feasible and e.details["case"] == "feasible"
-    assert e.text.splitlines()[-1] == f"Note: {robot} is already assigned to {task}, so that question asks nothing new."
+    assert e.text.splitlines()[-1] == (f"Note: in the system's plan {robot} already does {task}, so that question "
+                                       "asks nothing new.")
 
 
 def test_instead_of_a_robot_that_does_not_do_the_task_is_an_error() -> None:
@@ -280,32 +294,38 @@ def test_factors_agree_with_the_two_solutions(foils: Sequence[str]) -> None:
 def test_numbers_in_the_text_agree_with_the_factors(foils: Sequence[str]) -> None:
     e = explain(SAR1, foils)
     span = factor(e, "makespan")
-    makespan_line = r"^User's solution takes (?:(\d+)% (more|less)|the same) time: ([\d.]+) minutes(?: -> ([\d.]+))?"
-    (m,) = lines(e.text, makespan_line)
-    assert float(m.group(3)) == round(span.system / 60, 2)
-    if m.group(1):
-        assert m.group(1) + "%" == pct(span.change or 0) and float(m.group(4)) == round(span.foil / 60, 2)
-        assert (m.group(2) == "more") == (span.foil > span.system)
-    shown = 0
-    for m in lines(e.text, r"^\s+\* (\w+) takes (\d+)% (more|less) time"):
-        kind = "task_time" if m.group(1) in SAR1.task_index else "robot_makespan"
-        x = factor(e, kind, m.group(1))
-        assert m.group(2) + "%" == pct(x.change or 0) and (m.group(3) == "more") == ((x.change or 0) > 0)
-        if kind == "task_time":
-            assert x.critical
-        shown += 1
-    critical_times = {x.subject for x in e.factors if x.kind == "task_time" and x.critical}
-    assert {m.group(1) for m in lines(e.text, r"^\s{8}\* (\w+) (?!starts)")} == critical_times
     system, foil = e.system, e.foil_solution
     assert foil is not None
-    for m in lines(e.text, r"^\s{8}\* (\w+) starts later: ([\d.]+) -> ([\d.]+) min"):
+    # the lead: how much longer (or shorter) and both makespans, in minutes
+    m = re.match(r"^Your plan takes ([\d.]+) min \((\d+)%\) (longer|less) than the system's: ([\d.]+) against "
+                 r"([\d.]+) min\.$", e.text.splitlines()[0])
+    assert m is not None, e.text
+    assert float(m.group(1)) == round(abs(span.foil - span.system) / 60, 1)
+    assert m.group(2) + "%" == pct(span.change or 0)
+    assert (m.group(3) == "longer") == (span.foil > span.system)
+    assert (float(m.group(4)), float(m.group(5))) == (round(span.foil / 60, 1), round(span.system / 60, 1))
+    # a line per critical task time and per critical robot finish that prints differently, and only those
+    def printed(x: Factor) -> bool:
+        return f"{x.system / 60:.1f}" != f"{x.foil / 60:.1f}"
+
+    took = {m.group(1): (float(m.group(2)), float(m.group(3)))
+            for m in lines(e.text, r"^  (\w+) takes ([\d.]+) -> ([\d.]+) min")}
+    assert set(took) == {x.subject for x in e.factors if x.kind == "task_time" and x.critical and printed(x)}
+    for task, (a, b) in took.items():
+        x = factor(e, "task_time", task)
+        assert (a, b) == (round(x.system / 60, 1), round(x.foil / 60, 1))
+    done = {m.group(1): (float(m.group(2)), float(m.group(3)))
+            for m in lines(e.text, r"^  (\w+) is done ([\d.]+) -> ([\d.]+) min")}
+    for robot, (a, b) in done.items():
+        x = factor(e, "robot_makespan", robot)
+        assert x.critical and (a, b) == (round(x.system / 60, 1), round(x.foil / 60, 1))
+    for x in e.factors:
+        if x.kind == "robot_makespan" and x.critical and printed(x):
+            assert lines(e.text, rf"^  {x.subject} (is done|has no task|gets work)")
+    for m in lines(e.text, r"^  (\w+) starts ([\d.]+) -> ([\d.]+) min"):
         a, b = system.tasks[m.group(1)].start, foil.tasks[m.group(1)].start
         assert (float(m.group(2)), float(m.group(3))) == (round(a / 60, 1), round(b / 60, 1))
         assert b > a * 1.1  # later by more than Z
-    for x in e.factors:
-        if x.kind == "robot_makespan" and x.critical:
-            assert lines(e.text, rf"^\s{{4}}\* {x.subject} (takes|becomes)")
-    assert shown or not any(x.critical for x in e.factors if x.kind != "allocation")
 
 
 # --- the explainer works through the context's parts ----------------------------------
@@ -330,13 +350,13 @@ class NothingCritical:
 def test_a_swapped_comparator_and_filter_are_the_ones_used() -> None:
     e = explain(SAR1, ["dumptruck1 -> D1"], comparator=MakespanOnly())
     assert [f.kind for f in e.factors] == ["makespan"]
-    assert "can work" not in e.text and e.text.startswith("User's solution takes")
+    assert " needs " not in e.text and e.text.startswith("Your plan takes")
     only = explain(SAR1, ["dumptruck1 -> D1"], comparator=AllocationOnly())
     assert [f.kind for f in only.factors] == ["allocation"]
-    assert "can work D1" in only.text and "User's solution takes" not in only.text
+    assert only.text.startswith("D1 needs ") and "Your plan takes" not in only.text
     quiet = explain(SAR1, ["dumptruck1 -> D1"], filter_=NothingCritical())
     assert not any(f.critical for f in quiet.factors)
-    assert "equivalent within Z" in quiet.text
+    assert "Nothing else changes by more than the 10% threshold." in quiet.text
 
 
 def test_an_infeasible_system_solution_cannot_be_contrasted() -> None:

@@ -27,7 +27,10 @@ def test_json_carries_every_factor_both_solutions_and_the_text() -> None:
     assert any(not f["critical"] for f in data["factors"])  # non-critical factors are carried too
     span = next(f for f in data["factors"] if f["kind"] == "makespan")
     assert span["system"] == data["system"]["makespan"] and span["foil"] == data["foil_solution"]["makespan"]
-    assert "Task and Robot Capabilities Comparison" in data["text"]
+    assert "D1 needs capacity 1150, an arm and a forklift." in data["text"].splitlines()
+    # the segments are the text, each value of D marked with its entry (the console's chips)
+    assert "".join(seg["text"] for seg in data["segments"]) == data["text"]
+    assert {"text": "capacity 1150", "entry": "tasks.D1.requires.capacity"} in data["segments"]
     assert data["details"]["trait_order"] == ["capacity", "stretcher", "arm", "forklift"]
 
 
@@ -55,7 +58,10 @@ def test_threshold_option_changes_what_is_critical() -> None:
     loose = explain_json("-Z", "10", "explain", "sar-1", "--foil", "dumptruck1 -> D1")
     assert [f["kind"] for f in loose["factors"] if f["critical"]] == ["allocation"]
     assert loose["threshold"] == 10.0
-    assert "\n    * " not in loose["text"].split("User's solution", 1)[1]  # no robot or task line
+    assert loose["text"].startswith("Your plan takes about as long as the system's: ")
+    assert ", within the 1000% threshold." in loose["text"]
+    assert not [x for x in loose["text"].splitlines()
+                if x.startswith("  ") and (" is done " in x or " takes " in x or " starts " in x)]  # no time line
 
 
 def test_same_input_gives_byte_identical_output() -> None:
@@ -70,7 +76,8 @@ def test_text_output_states_the_questions_then_the_explanation() -> None:
     assert result.returncode == 0, result.stderr
     out = result.stdout.splitlines()
     assert out[0] == "Q: Why is dumptruck1 not assigned to D1?"
-    assert out[1].startswith("Task and Robot Capabilities Comparison (vectors: capacity, stretcher, arm, forklift)")
+    assert out[1].startswith("Your plan takes ")
+    assert out[1].endswith(" longer than the system's: 48.6 against 40.4 min.")
 
 
 def test_a_false_premise_is_a_one_line_error() -> None:

@@ -71,14 +71,14 @@ def test_an_infeasible_instead_keeps_the_asked_robot_and_adds_the_fewest_others(
     assert (n["distance"], round(n["makespan"], 6)) == closest_by_brute_force(domain, plan(domain),
                                                                               ["D3: dumptruck1 => ambulance1"], 2)
     added = " and ".join(r for t, r in n["added"])
-    assert f"The nearest feasible plan that keeps your questions: adds {added} to D3 " \
-           f"({n['distance']} changes to your allocation)" in e.text
+    assert (f"The nearest feasible plan that keeps your questions adds {added} to D3 "
+            f"({n['distance']} changes to your plan).") in e.text.splitlines()
     # then its comparison with S, as for a feasible S'
     span = next(f for f in n["factors"] if f["kind"] == "makespan")
     assert span["system"] == plan(domain).makespan and span["foil"] == n["makespan"]
-    assert f"than the system's solution: {span['system'] / 60:.2f} minutes -> {span['foil'] / 60:.2f} minutes" \
-        in e.text
-    assert e.text.index("The user's solution is infeasible") < e.text.index("The nearest feasible plan")
+    assert (f"The nearest plan takes {(span['foil'] - span['system']) / 60:.1f} min ({span['change'] * 100:.0f}%) "
+            f"longer than the system's: {span['foil'] / 60:.1f} against {span['system'] / 60:.1f} min.") in e.text
+    assert e.text.index("Your plan is not feasible:") < e.text.index("The nearest feasible plan")
 
 
 def test_a_foil_against_the_task_network_drops_that_order_and_says_so() -> None:
@@ -88,9 +88,11 @@ def test_a_foil_against_the_task_network_drops_that_order_and_says_so() -> None:
     assert [d["question"] for d in n["dropped"]] == [{"kind": "order", "first": "H1", "second": "C1"}]
     assert n["dropped"][0]["reason"] == "precedence" and n["orders"] == []
     assert n["allocation"] == plan(domain).allocation and n["distance"] == 0
-    assert ('    * it cannot keep "Why is C1 before H1?": the task network requires C1 to finish before H1 '
-            'starts') in e.text.splitlines()
-    assert f"It is the system's solution ({plan(domain).makespan / 60:.2f} minutes)." in e.text
+    # the reason is the infeasibility's, stated once; the nearest plan is S, and no change list leads back to it
+    assert e.text.count("the task network has C1 finish before H1 starts") == 1
+    lines = e.text.splitlines()
+    assert 'No feasible plan keeps your question "Why is C1 before H1?", for the reason above.' in lines
+    assert lines[-1] == f"The nearest feasible plan is the system's plan ({plan(domain).makespan / 60:.1f} min)."
 
 
 def test_an_order_is_dropped_but_the_asked_swap_kept() -> None:
@@ -108,8 +110,9 @@ def test_a_why_no_team_can_do_without_is_dropped_and_named() -> None:
     n = nearest(e)
     assert [(d["reason"], d["task"]) for d in n["dropped"]] == [("coverage", "H1")]
     assert "ambulance1" in n["allocation"]["H1"]
-    assert 'it cannot keep "Why is ambulance1 assigned to H1?": no team without the robots it keeps off ' \
-           'covers H1' in e.text
+    assert ('No feasible plan keeps your question "Why is ambulance1 assigned to H1?":\n'
+            '  without ambulance1, no team covers H1: it needs a stretcher and no other robot has one.\n'
+            f"The nearest feasible plan is the system's plan ({plan(domain).makespan / 60:.1f} min).") in e.text
 
 
 def test_the_nearest_plan_is_deterministic() -> None:
@@ -165,7 +168,9 @@ def test_a_robot_that_cannot_reach_its_task_is_dropped_by_motion(foil: str, drop
     if team is not None:
         assert n["allocation"]["tin"] == team
     if dropped:
-        assert f'it cannot keep "{parse_foil(foil, domain).question()}": g1 has no motion plan to tin' in e.text
+        assert "  g1 cannot reach tin: the map has no route from (10, 10) to (75, 75)." in e.text.splitlines()
+        assert (f'No feasible plan keeps your question "{parse_foil(foil, domain).question()}", for the reason '
+                "above.") in e.text.splitlines()
     else:
         assert "g1" not in n["allocation"]["tout"]
         expected = closest_by_brute_force(domain, system, [foil], 3)

@@ -60,17 +60,53 @@ def plugins():
     return Plugins.load()
 
 
+def marked_entries(domain, e) -> dict[str, float]:
+    """Every entry of D the operator's wording shows: its marked segments (the console's chips),
+    each checked to print its entry's value (a speed also in km/h)."""
+    out: dict[str, float] = {}
+    for seg in e.segments:
+        if seg.entry is None:
+            continue
+        value = value_of(domain, parse_entry(seg.entry, domain))
+        if seg.entry.endswith(".speed"):
+            assert seg.text == f"{value:g} m/s ({value * 3.6:.0f} km/h)", seg
+        elif value == 1 and not re.search(r"\d", seg.text):
+            assert seg.text.split()[0] in ("a", "an"), seg  # a trait had or needed, as a noun
+        else:
+            assert seg.text.endswith(f" {value:g}"), seg
+        out[seg.entry] = value
+    plain = "".join(seg.text for seg in e.segments if seg.entry is None)
+    assert not re.search(r"\d m/s", plain), plain  # no speed goes unmarked
+    return out
+
+
+def owner(entry: str) -> str:
+    return ".".join(entry.split(".")[:2])
+
+
 @pytest.mark.parametrize("scenario", ["sar-1", "sar-3", "sar-5"])
 @pytest.mark.parametrize("explainer", ["cemrs", "cmaoe"])
-def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explainer):
+@pytest.mark.parametrize("style", ["detailed", "paper"])
+def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explainer, style):
     domain = load_scenario(scenario)
-    session = plugins.session("itags", explainer)
+    session = plugins.session("itags", explainer, explainer_options={"style": style})
     system = session.plan(domain)
     checked = 0
     for questions in foils(domain, system):
         e = session.explain(domain, system, questions)
         declared = {r.entry: r.value for r in e.revealed}
-        shown = shown_entries(domain, e.text)
+        assert "".join(seg.text for seg in e.segments) == e.text
+        if style == "paper":
+            shown = shown_entries(domain, e.text)  # Table III's vectors and speeds
+            assert not any(seg.entry for seg in e.segments)
+        else:
+            shown = marked_entries(domain, e)
+            # a complete list of traits shows the zeros it leaves out: revealed with its owner
+            shown.update({x: v for x, v in declared.items() if v == 0 and any(owner(m) == owner(x) for m in shown)})
+            # "it needs a stretcher and no other robot has one" shows the other types' zeros
+            for trait in re.findall(r"it needs an? (\w+) and no other robot has one", e.text):
+                shown.update({x: v for x, v in declared.items()
+                              if v == 0 and x.startswith("robot_types.") and x.endswith(f".traits.{trait}")})
         for entry, value in declared.items():  # every revealed value is in the text ...
             assert entry in shown, f"{questions}: {entry} revealed but not shown:\n{e.text}"
             assert shown[entry] == pytest.approx(value), (entry, shown[entry], value)
@@ -89,7 +125,10 @@ def test_cemrs_reveals_the_speeds_behind_a_slower_coalition(plugins):
     e = session.explain(domain, session.plan(domain), [WhyNot(robot="dumptruck1", task="D1")])
     declared = {r.entry: r.value for r in e.revealed}
     assert declared["robot_types.dumptruck.speed"] == 4.0 and declared["robot_types.firetruck.speed"] == 7.0
-    assert "dumptruck(4.0m/s)" in e.text
+    assert ("its slowest robot, firetruck1 at 7 m/s (25 km/h) -> dumptruck1 at 4 m/s (14 km/h)") in e.text
+    chips = {seg.text: seg.entry for seg in e.segments if seg.entry}
+    assert chips["4 m/s (14 km/h)"] == "robot_types.dumptruck.speed"
+    assert chips["7 m/s (25 km/h)"] == "robot_types.firetruck.speed"
 
 
 def test_a_plan_whose_S_is_infeasible_reveals_what_its_causes_show(tiny, tmp_path):

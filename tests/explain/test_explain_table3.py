@@ -109,10 +109,35 @@ def test_a_task_held_back_says_what_held_it() -> None:
     e = explain(scenario("sar-1"), ["dumptruck1 -> D1", "ambulance1 -> D1", "firetruck1 -/-> D1"])
     foil = e.foil_solution
     assert foil is not None
-    held = lines(e.text, r"^        \* (\w+) starts later: [\d.]+ -> [\d.]+ min, waiting for (\w+), busy with (\w+)$")
+    held = lines(e.text, r"^  (\w+) starts [\d.]+ -> [\d.]+ min: it waits for (\w+), coming from (\w+)$")
     assert held
     for m in held:  # the named robot did the named task just before, and arrived as the task started
         task, robot, before = m.groups()
         route = foil.robots[robot].route
         assert route[route.index(task) - 1] == before
         assert foil.robots[robot].legs[route.index(task)].arrive == pytest.approx(foil.tasks[task].start)
+
+
+@pytest.mark.parametrize("name", SCENARIOS[:3])
+def test_the_operators_wording_shows_each_wrong_value_as_a_chip_of_its_entry(name: str) -> None:
+    # the same three errors in the default wording: the wrong value by name, marked with its
+    # entry so the console can open its editor
+    def chips(e) -> set[tuple[str, str]]:
+        return {(s.entry, s.text) for s in e.segments if s.entry}
+
+    q = scenario(name).with_trait("ambulance", "forklift", 1)
+    system = plan(q)
+    task, robot = next((t.name, system.allocation[t.name][0]) for t in q.tasks
+                       if t.kind == "small_debris" and system.allocation[t.name][0].startswith("firetruck"))
+    e = explain(q, [f"{task}: {robot} => ambulance1"])
+    assert "  You send ambulance1 (an ambulance): capacity 2500, a stretcher, an arm and a forklift." in e.text
+    assert ("robot_types.ambulance.traits.forklift", "a forklift") in chips(e)
+    y = scenario(name).with_requirement("D1", "stretcher", 1)
+    e = explain(y, ["why is ambulance1 assigned to D1"])
+    assert ", a stretcher, an arm and a forklift, but your team brings no stretcher" in e.text
+    assert ("tasks.D1.requires.stretcher", "a stretcher") in chips(e)
+    phi = scenario(name).with_speed("ambulance", 40)
+    e = explain(phi, ["firetruck1 -> H1"])
+    assert lines(e.text, r"^  H1 takes [\d.]+ -> [\d.]+ min: its slowest robot, ambulance1 at 40 m/s \(144 km/h\) -> "
+                         r"firetruck1 at 7 m/s \(25 km/h\)$")
+    assert ("robot_types.ambulance.speed", "40 m/s (144 km/h)") in chips(e)

@@ -117,13 +117,15 @@ def test_time_limit_bounds_the_paths_of_a_huge_map_too() -> None:
 
 
 def test_time_limit_bounds_the_search_and_the_schedules_with_the_best_plan_so_far() -> None:
-    # 20 robots x 40 tasks: the default plan's local search alone took 5 s, and the greedy
-    # completion after the search stopped another 4 s (8.3 s for time_limit=3)
+    # 20 robots x 40 tasks: the greedy completion after the search stopped once took another
+    # 4 s (8.3 s for time_limit=3). The whole default plan now takes about 3 s on an idle
+    # machine, so a limit of 3 s was not always reached (and under load it was overrun):
+    # a 1 s limit stops the allocation search itself, whatever the load
     domain = sar_problem(20, 40, 0)
-    s = ItagsPlanner(ItagsOptions(time_limit=3.0), seed=0).plan(domain)
+    s = ItagsPlanner(ItagsOptions(time_limit=1.0), seed=0).plan(domain)
     assert s.feasible and s.stats["search_limit"] == "time" and s.stats["time_limit_reached"]
     assert check_solution(domain, s) == []
-    assert s.stats["plan_seconds"] < 3.0 + 2  # the last exact schedule is capped by the time left too
+    assert s.stats["plan_seconds"] < 1.0 + 2  # the last exact schedule is capped by the time left too
     unhurried = ItagsPlanner(seed=0).plan(sar_problem(4, 7, 0))
     assert "time_limit_reached" not in unhurried.stats  # within the limit the plan is the deterministic one
 

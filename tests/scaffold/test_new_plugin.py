@@ -190,17 +190,26 @@ def test_the_generated_explainer_words_the_makespan_or_the_causes(made: dict[str
 def test_the_generated_pack_starts_as_the_english_pack_and_words_any_explainer(made: dict[str, Made]) -> None:
     pack = made["templates"]
     copied = pack.package / "templates"
-    assert sorted(p.name for p in copied.glob("*.j2")) == sorted(p.name for p in EN.glob("*.j2"))
-    for template in EN.glob("*.j2"):
-        assert (copied / template.name).read_bytes() == template.read_bytes(), template.name
+    # every template, Table III's wording in paper/ included
+    assert sorted(p.relative_to(copied).as_posix() for p in copied.rglob("*.j2")) == \
+        sorted(p.relative_to(EN).as_posix() for p in EN.rglob("*.j2"))
+    assert (copied / "paper" / "cemrs_explanation.j2").is_file()
+    for template in EN.rglob("*.j2"):
+        name = template.relative_to(EN)
+        assert (copied / name).read_bytes() == template.read_bytes(), name
     # with the generated explainer installed too: its own template, the pack's question lines
     both = _pythonpath(pack.site, made["explainer"].site)
     runs = _cli(*((("--templates", pack.name, "--explainer", e, "explain", "sar-1", "--foil", FOIL), both)
                   for e in ("cemrs", made["explainer"].name)))
-    for result in runs:
+    for result, lead in zip(runs, ("Your plan takes", "User's solution takes"), strict=True):
         assert result.returncode == 0, result.stderr
         assert result.stdout.startswith("Q: Why is dumptruck1 not assigned to D1?\n")
-        assert "User's solution takes" in result.stdout
+        assert lead in result.stdout  # cemrs in the pack's words, the new explainer in its own template's
+    # the installed pack ships paper/ too: Table III's wording from the pack itself
+    (paper,) = _cli((("--templates", pack.name, "--explainer-opt", "style=paper", "explain", "sar-1", "--foil", FOIL),
+                     pack.env))
+    assert paper.returncode == 0, paper.stderr
+    assert paper.stdout.splitlines()[1].startswith("Task and Robot Capabilities Comparison (vectors: ")
 
 
 @pytest.mark.parametrize(("args", "message"), [

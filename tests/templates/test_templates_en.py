@@ -28,8 +28,9 @@ def test_a_template_dir_overrides_one_part_and_keeps_the_rest(tmp_path) -> None:
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
     text = data["text"]
-    assert text.startswith("Task and Robot Capabilities Comparison")  # still the pack's part
-    assert "User's solution" not in text  # the pack's schedule part is replaced
+    assert text.startswith("Your plan takes ")  # still the pack's lead ...
+    assert "\nD1 needs capacity 1150, an arm and a forklift.\n" in text  # ... and its teams
+    assert "Times, the system's plan" not in text  # the pack's schedule part is replaced
     d1 = next(f for f in data["factors"] if f["kind"] == "task_time" and f["subject"] == "D1")
     assert d1["critical"] and f"D1: {d1['system'] / 60:.2f} -> {d1['foil'] / 60:.2f} min" in text
 
@@ -98,3 +99,40 @@ def test_the_question_lines_come_from_the_pack(tmp_path) -> None:
     result = explain("--template-dir", str(tmp_path))
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("QUESTION why_not dumptruck1\n") and "Q: " not in result.stdout
+
+
+def test_cemrs_plan_aligns_its_columns_however_long_a_team(tiny, tmp_path) -> None:
+    # a team longer than the old fixed 32-character column pushed its numbers out of line
+    for robot, name in zip(tiny["robots"], ("truck_with_a_rather_long_name", "arm_with_an_even_longer_name"),
+                           strict=True):
+        robot["name"] = name
+    tiny["tasks"][0]["requires"] = {"capacity": 5, "arm": 1}  # both robots on A
+    path = tmp_path / "long.json"
+    path.write_text(json.dumps(tiny))
+    result = run_cli("plan", str(path))
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    header = next(x for x in lines if x.startswith("task"))
+    rows = lines[lines.index(header) + 1:lines.index("(times in minutes from the start)")]
+    assert any("truck_with_a_rather_long_name, arm_with_an_even_longer_name" in r for r in rows)
+    assert {len(r) for r in rows} == {len(header)}  # every row as wide as the header
+    for column in ("start", "finish", "min"):  # each number ends under its heading
+        end = header.index(column) + len(column)
+        assert all(r[end - 1].isdigit() and (end == len(r) or r[end] == " ") for r in rows), column
+
+
+def test_marked_values_split_into_segments_whose_texts_are_the_text() -> None:
+    from cemrs_core.explanation import Segment
+    from cemrs_core.render import d, render_segments, split_marked
+
+    marked = f"D1 needs {d('tasks.D1.requires.capacity', 'capacity 1150')} and {d('x', d('inner', 'an arm'))}."
+    text, segments = split_marked(marked + "\ue001 stray")
+    assert text == "D1 needs capacity 1150 and an arm. stray"  # no marker reaches the text
+    assert segments == [Segment(text="D1 needs "), Segment(text="capacity 1150", entry="tasks.D1.requires.capacity"),
+                        Segment(text=" and "), Segment(text="an arm", entry="x"), Segment(text=". stray")]
+
+    class Plain:  # a renderer of its own, without segments: its text is one plain segment
+        def render(self, template: str, **values: object) -> str:
+            return "words"
+
+    assert render_segments(Plain(), "t") == ("words", [Segment(text="words")])  # type: ignore[arg-type]

@@ -50,23 +50,49 @@ def test_templates_de_words_the_same_factors_in_german(de_env: dict[str, str]) -
     a, b = json.loads(en.stdout), json.loads(de.stdout)
     assert a["factors"] == b["factors"] and a["foil_solution"] == b["foil_solution"]
     span = next(f for f in b["factors"] if f["kind"] == "makespan")
-    minutes = f"{span['system'] / 60:.2f}".replace(".", ",")
+    minutes = {x: f"{span[x] / 60:.1f}".replace(".", ",") for x in ("system", "foil")}
     text = b["text"]
-    assert text.startswith("Die Lösung des Nutzers braucht") and f"{minutes} Minuten ->" in text
-    assert "Fähigkeiten (Vektoren: capacity, stretcher, arm, forklift):" in text
-    assert "dumptruck([5000, 0, 0, 1])" in text and "D1([1150, 0, 1, 1]) bearbeiten" in text
-    assert "User's solution" not in text and "User's solution" in a["text"]
-    # the pack reorders: the schedule comes before the capabilities
-    assert text.index("Fähigkeiten") > text.index("Die Lösung des Nutzers")
+    # the lead first, in German numbers; then the teams, traits by name and amount
+    assert text.splitlines()[0] == (f"Ihr Plan braucht 8,1 min (20 %) länger als der des Systems: {minutes['foil']} "
+                                    f"gegen {minutes['system']} min.")
+    assert "D1 braucht capacity 1150, arm und forklift." in text.splitlines()
+    assert "  Sie schicken dumptruck1 (dumptruck): capacity 5000 und forklift;" in text.splitlines()
+    assert "  dumptruck1 ist fertig 19,1 -> 48,6 min" in text.splitlines()
+    assert "Your plan" not in text and "Your plan" in a["text"] and "[" not in text
+    # the same values of D are marked, so the console's chips are the same in either language
+    assert {(x["entry"]) for x in b["segments"] if "entry" in x} == {x["entry"] for x in a["segments"] if "entry" in x}
+    assert "".join(x["text"] for x in b["segments"]) == text and b["revealed"] == a["revealed"]
 
 
 def test_templates_de_words_infeasibility_and_plain_text_output(de_env: dict[str, str]) -> None:
     result = run_cli("--templates", "de", "explain", "sar-1", "--foil", "D3: dumptruck1 => ambulance1", env=de_env)
     assert result.returncode == 0, result.stderr
-    header = "Die Lösung des Nutzers ist nicht ausführbar (Vektoren: capacity, stretcher, arm, forklift):"
-    assert header in result.stdout
-    assert ("ambulance([2500, 1, 1, 0]) kann D3([4200, 0, 0, 1]) nicht bearbeiten: es fehlt capacity "
-            "(nötig 4200, vorhanden 2500), forklift (nötig 1, vorhanden 0)") in result.stdout
+    lines = result.stdout.splitlines()
+    assert lines[1] == "Ihr Plan ist nicht ausführbar:"
+    assert lines[2] == ("  D3 braucht capacity 4200 und forklift, aber Ihr Team bringt nur capacity 2500 und "
+                        "kein forklift:")
+    assert ("Der nächste ausführbare Plan, der Ihre Fragen hält, fügt firetruck1 und firetruck2 an D3 hinzu "
+            "(2 Änderungen an Ihrem Plan).") in lines
+
+
+def test_templates_de_translates_cemrs_plan_and_cmaoe(de_env: dict[str, str]) -> None:
+    plan = run_cli("--templates", "de", "plan", "sar-1", env=de_env)
+    assert plan.returncode == 0, plan.stderr
+    lines = plan.stdout.splitlines()
+    header = next(x for x in lines if x.startswith("Aufgabe"))
+    assert header.split() == ["Aufgabe", "Team", "Beginn", "Ende", "min"]
+    rows = lines[lines.index(header) + 1:lines.index("(Zeiten in Minuten ab dem Start)")]
+    assert len(rows) == 7 and {len(r) for r in rows} == {len(header)}  # aligned: every row as wide as the header
+    assert "  firetruck1: C1 (0,91 km) -> D1 (1,97 km); fertig nach 34,8 min" in lines
+    assert lines[-1] == "Gesamtdauer: 40,44 Minuten (2426,5 s)"
+    cmaoe = run_cli("--templates", "de", "--explainer", "cmaoe", "explain", "sar-1", "--foil", "C1 < H1", env=de_env)
+    assert cmaoe.returncode == 0, cmaoe.stderr
+    assert cmaoe.stdout.splitlines()[1].startswith("Kein ausführbarer Plan beantwortet diese Frage; CMAoE hat nichts")
+    paper = run_cli("--templates", "de", "--explainer-opt", "style=paper", "explain", "sar-1", "--foil", FOIL,
+                    env=de_env)
+    assert paper.returncode == 0, paper.stderr  # Table III's wording in German, the pack's paper/
+    assert paper.stdout.splitlines()[1].startswith("Die Lösung des Nutzers braucht 20 % mehr Zeit: 40,44 Minuten")
+    assert "Fähigkeiten (Vektoren: capacity, stretcher, arm, forklift):" in paper.stdout
 
 
 def test_without_the_pack_installed_de_is_an_unknown_pack() -> None:

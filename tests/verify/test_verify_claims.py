@@ -72,15 +72,15 @@ def test_a_cmaoe_answer_verifies_and_states_its_table() -> None:
     cells = [c for c in e.claims if c.quantity == "task_time_difference"]
     assert cells and all(c.of == "foil" for c in cells)
     headline = next(c for c in e.claims if c.quantity == "makespan_difference")
-    assert f"{abs(headline.value) / 60:.2f} min." in e.text
+    assert f"Your plan takes {abs(headline.value) / 60:.1f} min longer than the system's" in e.text
 
 
 def test_a_changed_number_in_the_text_is_caught() -> None:
     e = answer("cemrs", "dumptruck1 -> D1")
     span = next(c for c in e.claims if c.quantity == "makespan" and c.of == "foil")
-    shown = f"{span.value / 60:.2f}"
+    shown = f"{span.value / 60:.1f}"
     assert shown in e.text
-    wrong = f"{span.value / 60 + 1.11:.2f}"
+    wrong = f"{span.value / 60 + 1.11:.1f}"
     tampered = e.model_copy(update={"text": e.text.replace(shown, wrong)})
     problems = check(tampered)
     assert problems and any(f"the text shows {wrong} and no claim states it" in p for p in problems), problems
@@ -127,7 +127,8 @@ def test_names_decimal_commas_and_settings_are_read_as_their_formats_say() -> No
     assert check(e) == []
     assert formats(Claim(quantity="distance", value=3812.0)) == {"3.8", "3.81"}
     assert formats(Claim(quantity="makespan_change", value=-0.514)) == {"51"}
-    assert formats(Claim(quantity="entry", subject="robot_types.firetruck.speed", value=7)) == {"7", "7.0"}
+    # a speed in m/s as the paper and the operator's wording print it, and in km/h beside it
+    assert formats(Claim(quantity="entry", subject="robot_types.firetruck.speed", value=7)) == {"7", "7.0", "25"}
 
 
 def test_the_threshold_is_checked_against_the_one_given() -> None:
@@ -146,7 +147,7 @@ class Tampering:
 
     def explain(self, domain, system, questions, context):
         e = self.inner.explain(domain, system, questions, context)
-        return e.model_copy(update={"text": re.sub(r"\d+\.\d\d", lambda m: f"{float(m.group()) + 1:.2f}",
+        return e.model_copy(update={"text": re.sub(r"\d+\.\d", lambda m: f"{float(m.group()) + 1.11:.1f}",
                                                    e.text, count=1)})
 
 
@@ -157,7 +158,7 @@ def test_cemrs_verify_makes_the_pipeline_refuse_an_answer_that_does_not_verify(m
     questions = [parse_foil("dumptruck1 -> D1", domain)]
     monkeypatch.setenv("CEMRS_VERIFY", "tampering")
     with pytest.raises(PluginError, match=r"explainer 'tampering' states what D, S and S' do not give .*"
-                                          r"the text shows \d+\.\d\d and no claim states it"):
+                                          r"the text shows \d+\.\d and no claim states it"):
         pipeline.explain(domain, system, questions, Tampering(), "tampering", work.context)
     monkeypatch.setenv("CEMRS_VERIFY", "cemrs")  # another explainer's answers are not checked
     assert pipeline.explain(domain, system, questions, Tampering(), "tampering", work.context)

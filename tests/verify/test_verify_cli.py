@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 from conftest import run_cli
@@ -19,7 +20,11 @@ def test_verify_says_true_for_both_built_in_explainers() -> None:
         assert data["verified"] is True and "mismatches" not in data
         assert data["claims"] and data["stats"]["verify_seconds"] >= 0
     text = run_cli("explain", "sar-1", "--foil", "D3: dumptruck1 => ambulance1", "--verify", env=OFF)
-    assert text.returncode == 0 and text.stderr == ""  # nothing to say when it verifies
+    assert text.returncode == 0
+    (said,) = text.stderr.splitlines()  # it says so when it verifies, and stdout stays the answer
+    assert re.fullmatch(r"cemrs: the explanation verifies: \d+ claims re-derived from D, S and S', and every "
+                        r"number in the text is one of them", said), said
+    assert "verifies" not in text.stdout
 
 
 def _wrong_schedule(tmp_path: Path) -> Path:

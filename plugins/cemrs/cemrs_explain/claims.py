@@ -50,6 +50,8 @@ def claims_of(domain: Domain, values: dict[str, Any], revealed: Sequence[Reveale
             for s in c["shortfalls"]:
                 out.add("entry", s["required"], f"tasks.{task}.requires.{s['trait']}")
                 out.add("provided", s["provided"], f"{task}.{s['trait']}", of="foil")
+            for s in c["team"]["sums"] if values["style"] != "paper" else []:
+                out.add("provided", s["amount"], f"{task}.{s['trait']}", of="foil")
         elif c["kind"] == "no_motion_plan":
             for point in (c["from"], c["to"]):
                 _point(domain, out, point)
@@ -59,6 +61,8 @@ def claims_of(domain: Domain, values: dict[str, Any], revealed: Sequence[Reveale
                     out.add("cause", v, f"{c['kind']}.{key}")
     if values["case"] == "feasible":
         _schedule(out, values, "foil", values["style"])
+        if values["style"] != "paper":
+            _operator(out, values, "foil")
         for f in values["others"]:
             subject = f"{f['kind']}/{f['subject'] or ''}"
             if f["numeric"]:
@@ -72,9 +76,54 @@ def claims_of(domain: Domain, values: dict[str, Any], revealed: Sequence[Reveale
         if nearest["same_as_system"]:
             out.add("makespan", values["system"].makespan, of="system")
         _schedule(out, nearest, "nearest", values["style"])
+        if values["style"] != "paper" and not nearest["same_as_system"]:
+            _operator(out, nearest, "nearest")
     if values["equivalent"] or (nearest is not None and nearest["equivalent"]):
         out.add("threshold", values["threshold"])
     return out.items
+
+
+def _operator(out: _Claims, view: dict[str, Any], of: str) -> None:
+    """What the operator's wording adds: the lead, the teams' sums, the task lines."""
+    lead = view.get("lead")
+    if lead is not None:
+        out.add("makespan", lead["system"], of="system")
+        out.add("makespan", lead["foil"], of=of)
+        out.add("makespan_difference", lead["difference"], of=of)
+        out.add("makespan_change", lead["change"], of=of)
+        if lead["verdict"] == "same" and not lead["equal"] and lead["within"]:
+            out.add("threshold", lead["threshold"])
+        d = lead["driver"]
+        if d is not None and lead["show_driver"]:
+            quantity, subject = ("travel", d["robot"]) if d["kind"] == "travel" else ("task_time", d["task"])
+            out.add(quantity, d["system"], subject, of="system")
+            out.add(quantity, d["foil"], subject, of=of)
+    for c in view["capabilities"]:
+        for team, which in ((c["system_team"], "system"), (c["foil_team"], of)):
+            for s in team["sums"]:
+                out.add("provided", s["amount"], f"{team['task']}.{s['trait']}", of=which)
+    for line in view["task_lines"]:
+        if line["time"] is not None:
+            t = line["time"]
+            out.add("task_time", t["system"], t["subject"], of="system")
+            out.add("task_time", t["foil"], t["subject"], of=of)
+            out.add("task_time_change", t["change"], t["subject"], of=of)
+        if line["start"] is not None:
+            out.add("start", line["start"]["system"], line["task"], of="system")
+            out.add("start", line["start"]["foil"], line["task"], of=of)
+    for r in view["robots"]:
+        if not r["listed"]:
+            continue
+        out.add("robot_makespan", r["system"], r["robot"], of="system")
+        out.add("robot_makespan", r["foil"], r["robot"], of=of)
+        for name in PARTS:
+            part = r["parts"][name]
+            if part["shown"]:
+                out.add(name, part["system"], r["robot"], of="system")
+                out.add(name, part["foil"], r["robot"], of=of)
+        if r["parts"]["travel"]["shown"]:
+            out.add("distance", r["parts"]["travel"]["distance_system"], r["robot"], of="system")
+            out.add("distance", r["parts"]["travel"]["distance_foil"], r["robot"], of=of)
 
 
 def _schedule(out: _Claims, view: dict[str, Any], of: str, style: str) -> None:

@@ -24,21 +24,26 @@ from cemrs_core.plugin import (
     Question,
     Revealed,
     Solution,
+    binary_traits,
+    render_segments,
     reveal,
     task_entries,
     type_entries,
 )
 from cemrs_explain.claims import claims_of
 from cemrs_explain.construct import FoilSolution, construct
+from cemrs_explain.lead import lead_view
 from cemrs_explain.nearest import Nearest, nearest_foil
 from cemrs_explain.nearest_view import compare, nearest_details, nearest_values
 from cemrs_explain.plugin import TEMPLATE
+from cemrs_explain.revealed import detailed_revealed
 from cemrs_explain.timelimit import TIME_LIMIT, Deadline, OutOfTime, TimedPlanner
 from cemrs_explain.views import (
     capability_view,
     infeasibility_views,
     other_view,
     robot_views,
+    task_lines,
     task_time_view,
     timed_view,
 )
@@ -88,8 +93,9 @@ class CemrsExplainer:
             near_factors = compare(domain, system, near, context)
             stats = {"nearest_completes": near.completes, "nearest_seconds": time.perf_counter() - start}
             if self.style != "paper":  # Table III's wording stays the paper's
-                values["nearest"] = nearest_values(domain, system, near, near_factors, context.threshold)
-        text = context.renderer.render(TEMPLATE, **values)
+                values["nearest"] = nearest_values(domain, system, near, near_factors, context.threshold,
+                                                   questions)
+        text, segments = render_segments(context.renderer, TEMPLATE, **values)
         revealed = revealed_entries(domain, values)
         return Explanation(
             explainer="cemrs",
@@ -100,6 +106,7 @@ class CemrsExplainer:
             causes=built.causes,
             factors=factors,
             text=text,
+            segments=segments,
             revealed=revealed,
             claims=claims_of(domain, values, revealed),
             notes=list(built.application.already),
@@ -117,10 +124,13 @@ class CemrsExplainer:
 
 
 def revealed_entries(domain: Domain, values: dict[str, Any]) -> list[Revealed]:
-    """The entries of D the template values ask a pack to show: the trait vectors of the
-    robot types and the requirement vectors of the tasks in capability and infeasibility
-    lines, both speeds where a critical task time's slowest member changed type, and a
-    robot type's speed on a travel part; the same for the nearest feasible plan."""
+    """The entries of D the template values ask a pack to show. Paper style: the trait
+    vectors of the robot types and the requirement vectors of the tasks in capability and
+    infeasibility lines, both speeds where a critical task time's slowest member changed
+    type, and a robot type's speed on a travel part; the same for the nearest feasible
+    plan. The detailed style: ``revealed.detailed_revealed``."""
+    if values["style"] != "paper":
+        return detailed_revealed(domain, values)
     out: list[Revealed] = []
     _reveal(domain, [*values["capabilities"], *values["infeasibility"]], values["robots"], values["style"], out)
     near = values.get("nearest")
@@ -160,6 +170,9 @@ def template_values(domain: Domain, system: Solution, questions: Sequence[Questi
     makespan = next((timed_view(f) for f in factors if f.kind == "makespan"), None)
     better = (case == "feasible" and foil is not None and foil.makespan is not None
               and system.makespan is not None and foil.makespan < system.makespan - BETTER_EPS)
+    binary = binary_traits(domain)
+    task_views = [task_time_view(domain, f, system, foil) for f in factors
+                  if f.kind == "task_time" and foil is not None]
     return {
         "case": case,
         "questions": [q.question() for q in questions],
@@ -174,12 +187,17 @@ def template_values(domain: Domain, system: Solution, questions: Sequence[Questi
         "foil_solution": foil,
         "factors": list(factors),
         "critical": critical,
-        "infeasibility": infeasibility_views(domain, built.causes),
+        "infeasibility": infeasibility_views(domain, built.causes, system),
         "causes": list(built.causes),
-        "capabilities": [capability_view(domain, f) for f in factors if f.kind == "allocation"],
+        "capabilities": [capability_view(domain, f, binary) for f in factors if f.kind == "allocation"],
         "makespan": makespan,
-        "tasks": [task_time_view(domain, f, system, foil) for f in factors
-                  if f.kind == "task_time" and foil is not None],
+        "tasks": task_views,
+        "binary": [u for u in domain.traits if u in binary],
+        # the operator's wording (the detailed style): the lead, and each task's changes once
+        "lead": (lead_view(domain, system, foil, questions, task_views, threshold, better, makespan)
+                 if case == "feasible" and foil is not None else None),
+        "task_lines": (task_lines(domain, factors, system, foil, threshold, built.application.orders)
+                       if foil is not None else []),
         "robots": (robot_views(domain, factors, system, foil, threshold, built.application.orders)
                    if foil is not None else []),
         "style": style,

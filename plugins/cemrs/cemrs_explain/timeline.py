@@ -28,9 +28,12 @@ def robot_parts(solution: Solution, robot: str) -> dict[str, float]:
 
 
 def _part(system: float, foil: float, threshold: float) -> dict[str, Any]:
+    """A time in S and S'; ``shown``: critical and printing differently in minutes (0.1)."""
     change = relative_change(system, foil)
-    return {"system": system, "foil": foil, "change": change, "critical": abs(change) > threshold,
-            "more": change > 0, "less": change < 0}
+    critical = abs(change) > threshold
+    return {"system": system, "foil": foil, "change": change, "critical": critical,
+            "more": change > 0, "less": change < 0,
+            "shown": critical and f"{system / 60:.1f}" != f"{foil / 60:.1f}"}
 
 
 def breakdown(domain: Domain, robot: str, system: Solution, foil: Solution, threshold: float) -> dict[str, Any]:

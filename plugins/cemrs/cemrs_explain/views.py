@@ -19,7 +19,10 @@ from cemrs_core.plugin import (
     PrecedenceViolation,
     Solution,
     TraitDeficit,
+    binary_traits,
 )
+from cemrs_explain.lead import printed_equal
+from cemrs_explain.teams import needs_view, shortfalls, team_view
 from cemrs_explain.timeline import breakdown, start_view
 
 
@@ -45,12 +48,17 @@ def task_view(domain: Domain, task: str) -> dict[str, Any]:
             "duration": t.duration}
 
 
-def capability_view(domain: Domain, factor: Factor) -> dict[str, Any]:
-    """One F_A entry: the task, its requirement, and the robots of S and S' by type."""
+def capability_view(domain: Domain, factor: Factor, binary: set[str] | None = None) -> dict[str, Any]:
+    """One F_A entry: the task, its requirement, and the robots of S and S' by type; and,
+    for the operator's wording, the task's needs and each team's traits (teams.py)."""
     assert factor.subject is not None
     system, foil = list(factor.system), list(factor.foil)
     involved = [r.name for r in domain.robots if r.name in system or r.name in foil]
+    binary = binary_traits(domain) if binary is None else binary
     return {
+        "needs": needs_view(domain, binary, factor.subject),
+        "system_team": team_view(domain, binary, factor.subject, system),
+        "foil_team": team_view(domain, binary, factor.subject, foil),
         "task": task_view(domain, factor.subject),
         "system": system,
         "foil": foil,
@@ -117,9 +125,14 @@ def robot_views(domain: Domain, factors: Sequence[Factor], system: Solution,
         view.update({
             "robot": f.subject, "type": rtype, "speed": domain.robot_types[rtype].speed,
             "idle": f.system > 0 and f.foil == 0, "busy": f.system == 0 and f.foil > 0,
+            "moved": not printed_equal(f.system, f.foil),
             "tasks": tasks, "critical_tasks": [t for t in tasks if t["critical"]],
             "shown": f.critical or any(t["critical"] for t in tasks),
             "parts": breakdown(domain, f.subject, system, foil, threshold),
+            # the operator's wording lists a robot whose time changed beyond Z and prints so
+            "listed": f.critical and (not printed_equal(f.system, f.foil)
+                                      or any(p["shown"] for p in breakdown(domain, f.subject, system, foil,
+                                                                            threshold).values())),
             "starts": [s for s in (start_view(domain, t, system, foil, list(orders), threshold) for t in route)
                        if s is not None],
         })
@@ -127,10 +140,14 @@ def robot_views(domain: Domain, factors: Sequence[Factor], system: Solution,
     return out
 
 
-def infeasibility_views(domain: Domain, causes: Sequence[Cause]) -> list[dict[str, Any]]:
-    """Causes grouped for reading: per uncovered task its shortfalls and coalition types."""
+def infeasibility_views(domain: Domain, causes: Sequence[Cause],
+                        system: Solution | None = None) -> list[dict[str, Any]]:
+    """Causes grouped for reading: per uncovered task its shortfalls and coalition types;
+    for the operator's wording also the task's needs (``requirements``), the team by type
+    and, for a task left with nobody, the robots S gives it (``was``)."""
     out: list[dict[str, Any]] = []
     deficits: dict[str, dict[str, Any]] = {}
+    binary = binary_traits(domain)
     for cause in causes:
         if isinstance(cause, TraitDeficit):
             if cause.task not in deficits:
@@ -138,15 +155,20 @@ def infeasibility_views(domain: Domain, causes: Sequence[Cause]) -> list[dict[st
                     "kind": "trait_deficit", "task": task_view(domain, cause.task),
                     "coalition": list(cause.coalition),
                     "groups": type_groups(domain, cause.coalition), "shortfalls": [],
+                    "requirements": needs_view(domain, binary, cause.task),
+                    "team": team_view(domain, binary, cause.task, cause.coalition), "short": [],
                 }
                 out.append(deficits[cause.task])
-            deficits[cause.task]["shortfalls"].append(
-                {"trait": cause.trait, "required": cause.required, "provided": cause.provided})
+            short = {"trait": cause.trait, "required": cause.required, "provided": cause.provided}
+            deficits[cause.task]["shortfalls"].append(short)
+            deficits[cause.task]["short"] += shortfalls(domain, binary, cause.task, [short])
         elif isinstance(cause, EmptyCoalition):
             task = task_view(domain, cause.task)
             needs = [{"trait": u, "required": v} for u, v in zip(domain.traits, task["requirement"],
                                                                   strict=True) if v > 0]
-            out.append({"kind": "empty_coalition", "task": task, "needs": needs})
+            was = list(system.allocation.get(cause.task, [])) if system is not None else []
+            out.append({"kind": "empty_coalition", "task": task, "needs": needs,
+                        "requirements": needs_view(domain, binary, cause.task), "was": was})
         elif isinstance(cause, PrecedenceViolation):
             out.append({"kind": "precedence", "before": cause.before, "after": cause.after,
                         "cycle": cause.cycle})
@@ -156,6 +178,25 @@ def infeasibility_views(domain: Domain, causes: Sequence[Cause]) -> list[dict[st
                         "from": list(cause.from_), "to": list(cause.to), "task": cause.task})
         else:  # a kind the templates know by its own fields (search_limit, ...)
             out.append(cause.model_dump(by_alias=True))
+    return out
+
+
+def task_lines(domain: Domain, factors: Sequence[Factor], system: Solution, foil: Solution,
+               threshold: float, orders: Sequence[tuple[str, str]] = ()) -> list[dict[str, Any]]:
+    """Each task once, in S' order, whose critical time or start (later by more than Z)
+    prints differently: ``time`` (a task time view) and ``start`` (timeline.start_view)."""
+    times = {f.subject: f for f in factors if f.kind == "task_time" and f.critical}
+    out = []
+    for task in sorted(foil.tasks, key=lambda t: (foil.tasks[t].start, t)):
+        f = times.get(task)
+        time = task_time_view(domain, f, system, foil) if f is not None else None
+        if time is not None and printed_equal(time["system"], time["foil"]):
+            time = None
+        start = start_view(domain, task, system, foil, list(orders), threshold)
+        if start is not None and printed_equal(start["system"], start["foil"]):
+            start = None
+        if time is not None or start is not None:
+            out.append({"task": task, "time": time, "start": start})
     return out
 
 

@@ -15,7 +15,15 @@ from cemrs_cmaoe.plugin import TEMPLATE, TEMPLATES
 from cemrs_cmaoe.property import property_of
 from cemrs_cmaoe.search import SearchResult, closest_solution
 from cemrs_cmaoe.table import ObjectiveTable, objective_factors, objective_table, table_claims
-from cemrs_core.plugin import CemrsError, Domain, ExplainContext, Explanation, Question, Solution
+from cemrs_core.plugin import (
+    CemrsError,
+    Domain,
+    ExplainContext,
+    Explanation,
+    Question,
+    Solution,
+    render_segments,
+)
 
 __all__ = ["TEMPLATE", "TEMPLATES", "CmaoeExplainer"]
 
@@ -34,10 +42,12 @@ class CmaoeExplainer:
         found = closest_solution(domain, system, prop, context.planner, self.options)
         foil = found.solution
         table = objective_table(domain, system, foil) if foil is not None else None
-        text = context.renderer.render(
-            TEMPLATE, table=table, bound=found.bound, distance=found.distance,
+        text, segments = render_segments(
+            context.renderer, TEMPLATE, table=table, bound=found.bound, distance=found.distance,
             proven_minimal=found.exact, foil=list(questions), questions=[q.question() for q in questions],
-            notes=list(application.already),
+            notes=list(application.already), style=self.options.style, why=_why(domain, prop, found),
+            # S' is not the plan asked for when the search had to change more than P fixes
+            repaired=any(change[4] == "repair" for change in found.changes),
         )
         return Explanation(
             explainer="cmaoe",
@@ -48,11 +58,28 @@ class CmaoeExplainer:
             causes=[] if foil is not None else list(found.direct.causes),
             factors=objective_factors(domain, system, foil) if foil is not None else [],
             text=text,
+            segments=segments,
             claims=table_claims(table),
             notes=list(application.already),
             details=_details(prop.to_json(), found, table),
             stats=_stats(found),
         )
+
+
+def _why(domain: Domain, prop: Any, found: SearchResult) -> dict[str, Any] | None:
+    """Why no solution satisfies P, without a value of D (CMAoE shows only the objective):
+    ``cycle`` (the orders close one with T), ``coverage`` (no team P allows covers
+    ``task``), ``stopped`` (a bound, see ``bound``) or ``unscheduled``; None when S' exists."""
+    if found.solution is not None:
+        return None
+    cycle = prop.precedence_conflict(domain)
+    if cycle is not None:
+        return {"kind": "cycle", "cycle": [*cycle, cycle[0]]}
+    if found.uncovered is not None:
+        return {"kind": "coverage", "task": found.uncovered}
+    if found.bound is not None:
+        return {"kind": "stopped"}
+    return {"kind": "unscheduled"}
 
 
 def _details(prop: dict[str, Any], found: SearchResult, table: ObjectiveTable | None) -> dict[str, Any]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -9,6 +11,10 @@ class CmaoeOptions(BaseModel):
     """Bounds of the search for S'. Within them the search is exact (see the docs)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+    style: Literal["detailed", "paper"] = Field(
+        "detailed", description=("detailed: the operator's wording; paper: the baseline's wording in the "
+                                 "CE-MRS paper (\"Error in foil. Cannot Run\" when no solution satisfies P)"))
 
     max_repairs: int | None = Field(
         None, ge=0,

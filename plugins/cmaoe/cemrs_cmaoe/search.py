@@ -58,6 +58,7 @@ class SearchResult:
     exact: bool  # proven: nothing closer is feasible, and S' is the shortest of the closest
     distance_proven: bool  # proven: nothing closer is feasible (true whenever exact)
     reason: str | None = None  # why no allocation satisfies P (None otherwise)
+    uncovered: str | None = None  # the task no team P allows covers, when that is the reason
     bound: str | None = None  # why the search stopped before it could prove its answer
     scheduled: int = 0  # candidates handed to the scheduler (the direct application included)
     examined: int = 0  # coalitions tested for coverage
@@ -169,7 +170,7 @@ class _Search:
     # --- results ------------------------------------------------------------------
     def _result(self, solution: Solution | None, matrix: np.ndarray | None, *, exact: bool,
                 distance_proven: bool, reason: str | None = None,
-                bound: str | None = None) -> SearchResult:
+                bound: str | None = None, uncovered: str | None = None) -> SearchResult:
         assert self.direct is not None
         exact = exact and not self.caveats and bound is None
         changes: list[tuple[str, str, int, int, str]] = []
@@ -183,15 +184,16 @@ class _Search:
             distance=None if matrix is None else int(np.sum(matrix != self.a)),
             direct=self.direct, direct_distance=self.d0, exact=exact,
             distance_proven=(distance_proven or exact) and not self.caveats,
-            reason=reason, bound=bound, scheduled=self.scheduled, examined=self.cov.examined,
+            reason=reason, uncovered=uncovered, bound=bound, scheduled=self.scheduled,
+            examined=self.cov.examined,
             repairs=self.repairs,
             banned=sorted((self.domain.tasks[m].name, self.domain.robots[n].name)
                           for m, n in self.banned),
             caveats=list(self.caveats), changes=changes,
         )
 
-    def _none(self, reason: str) -> SearchResult:
-        return self._result(None, None, exact=True, distance_proven=True, reason=reason)
+    def _none(self, reason: str, uncovered: str | None = None) -> SearchResult:
+        return self._result(None, None, exact=True, distance_proven=True, reason=reason, uncovered=uncovered)
 
     def _bounded(self, bound: str, best: tuple[float, tuple[Pair, ...], Solution] | None,
                  distance_proven: bool) -> SearchResult:
@@ -246,7 +248,8 @@ class _Search:
             if not self.cov.covers(m, team):
                 short = "; ".join(f"{x.trait} {x.required:g} required, {x.provided:g} available"
                                   for x in deficits(d, m, team))
-                return self._none(f"no team P allows covers {d.tasks[m].name} ({short or 'no robot allowed'})")
+                return self._none(f"no team P allows covers {d.tasks[m].name} ({short or 'no robot allowed'})",
+                                  uncovered=d.tasks[m].name)
         return self._levels(uncovered, bases, allowed)
 
     def _levels(self, uncovered: list[int], bases: list[list[int]],
