@@ -62,6 +62,12 @@ def test_greedy_plans_sar_1_with_a_makespan_near_itags(greedy: tuple[Path, dict[
     assert said in (ROOT / "docs" / "write-a-planner.md").read_text()  # the tutorial's numbers are today's
 
 
+def test_the_tutorials_sample_answer_is_what_greedy_answers_today(greedy: tuple[Path, dict[str, str]]) -> None:
+    said = run_cli("--planner", "greedy", "explain", "sar-1", "--foil", "dumptruck1 -> D1", env=greedy[1])
+    assert said.returncode == 0, said.stderr
+    assert f"```text\n{said.stdout}```" in (ROOT / "docs" / "write-a-planner.md").read_text()
+
+
 def test_an_editable_install_as_the_tutorial_does_it_prints_no_warning(tmp_path: Path) -> None:
     source = tmp_path / "src"
     shutil.copytree(EXAMPLE, source, ignore=shutil.ignore_patterns("build", "*.egg-info", "__pycache__"))
