@@ -40,6 +40,8 @@ def test_a_comparators_own_factor_kind_reaches_the_json_and_the_text(plugin_site
     assert shown, energy
     text = run_cli(*args, env=env).stdout
     for f in shown:
-        assert f"* energy use of {f['subject']}: {f['system']:g} -> {f['foil']:g} MJ" in text, text
+        # the factor's own label and unit, and the change in words ("(359% more)")
+        line = f"  energy use of {f['subject']}: {f['system']:g} -> {f['foil']:g} MJ ("
+        assert line in text and "more)" in text.split(line)[1].split("\n")[0], text
     # the built-in kinds' JSON stays as it was: no label or unit keys
     assert all("label" not in f for f in data["factors"] if f["kind"] != "energy")
