@@ -38,6 +38,22 @@ TINY: dict[str, Any] = {
 }
 
 
+# One lift that a slow crane covers alone and two fast vans together, much quicker: with WEAK
+# (coverage-only, first-goal ITAGS) the planner takes the crane, so the vans' foil beats S
+# whatever default ITAGS does on the scenarios.
+CRANE: dict[str, Any] = {
+    "name": "crane", "traits": ["capacity"], "map": {"bounds": [0, 0, 1000, 1000]},
+    "robot_types": {"crane": {"speed": 1, "traits": {"capacity": 10}},
+                    "van": {"speed": 10, "traits": {"capacity": 5}}},
+    "robots": [{"name": "crane1", "type": "crane", "start": [0, 0]},
+               {"name": "van1", "type": "van", "start": [10, 0]},
+               {"name": "van2", "type": "van", "start": [20, 0]}],
+    "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
+               "requires": {"capacity": 10}}],
+}
+WEAK = {"w_apr": "1", "w_nsq": "0", "goal_nodes": "0", "improve_seconds": "0"}
+BETTER = ["crane1 -/-> L1", "van1 -> L1", "van2 -> L1"]  # the foil WEAK's plan of CRANE is worse than
+
 VERIFIED = "cemrs,cmaoe"  # the built-in explainers declare every number they state
 
 

@@ -14,6 +14,8 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+from conftest import CRANE
+
 from cemrs_console.app import create_app
 from cemrs_console.config import Choices, ConsoleConfig
 from cemrs_console.server import Background
@@ -52,6 +54,14 @@ def session(c: TestClient, scenario: str = "sar-1", **body: Any) -> dict[str, An
     return data
 
 
+def post(c: TestClient, sid: str, tail: str, body: dict[str, Any] | None = None, status: int = 200) -> dict[str, Any]:
+    """POST to one of a session's endpoints; the answer's JSON, after checking its status."""
+    r = c.post(f"/api/sessions/{sid}/{tail}", json=body or {})
+    assert r.status_code == status, r.text
+    data: dict[str, Any] = r.json()
+    return data
+
+
 def corrupt(folder: Path, name: str = "wrong.yaml", base: str = "sar-1", errors: tuple[int, int, int] = (1, 1, 1),
             seed: int = 3) -> Path:
     """A scenario with injected errors and its truth block, written by ``cemrs corrupt``."""
@@ -65,25 +75,10 @@ def corrupt(folder: Path, name: str = "wrong.yaml", base: str = "sar-1", errors:
     return out
 
 
-# Coverage-only, first-goal ITAGS: on crane.yaml it takes the one slow crane that covers the
-# lift, where two fast vans together are much quicker (as in tests/explain/test_explain_cases.py)
-WEAK = {"w_apr": "1", "w_nsq": "0", "goal_nodes": "0", "improve_seconds": "0"}
-BETTER = ["crane1 -/-> L1", "van1 -> L1", "van2 -> L1"]  # the foil WEAK's plan is worse than
-
-
 def crane_scenario(folder: Path) -> Path:
     """crane.yaml: one lift that a slow crane covers alone and two fast vans together."""
     path = folder / "crane.yaml"
-    save_scenario(Domain.model_validate({
-        "name": "crane", "traits": ["capacity"], "map": {"bounds": [0, 0, 1000, 1000]},
-        "robot_types": {"crane": {"speed": 1, "traits": {"capacity": 10}},
-                        "van": {"speed": 10, "traits": {"capacity": 5}}},
-        "robots": [{"name": "crane1", "type": "crane", "start": [0, 0]},
-                   {"name": "van1", "type": "van", "start": [10, 0]},
-                   {"name": "van2", "type": "van", "start": [20, 0]}],
-        "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
-                   "requires": {"capacity": 10}}],
-    }), path)
+    save_scenario(Domain.model_validate(CRANE), path)
     return path
 
 

@@ -11,7 +11,8 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-from console_support import BETTER, WEAK, Live, chromium, config, crane_scenario, live_server, plugins
+from conftest import BETTER, WEAK
+from console_support import Live, chromium, config, crane_scenario, live_server, plugins
 from screens import VIEWPORT, ConsolePage, new_session
 
 from cemrs_console.app import create_app

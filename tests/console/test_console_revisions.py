@@ -6,20 +6,14 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
-from typing import Any
 
-from console_support import BETTER, WEAK, TestClient, client, config, corrupt, crane_scenario, plugins, session
+from conftest import BETTER, WEAK
+from console_support import TestClient, client, config, corrupt, crane_scenario, plugins, post, session
 
 from cemrs_console.app import create_app
 
 SPEED = "robot_types.ambulance.speed"
 
-
-def _post(c: Any, sid: str, tail: str, body: dict[str, Any] | None = None) -> dict[str, Any]:
-    r = c.post(f"/api/sessions/{sid}/{tail}", json=body or {})
-    assert r.status_code == 200, r.text
-    data: dict[str, Any] = r.json()
-    return data
 
 
 def crane(folder: Path) -> TestClient:
@@ -33,7 +27,7 @@ def test_each_d_has_a_revision_and_an_earlier_d_its_earlier_number(tmp_path: Pat
     state = session(c)
     sid = state["id"]
     assert state["revision"] == 0
-    revisions = [_post(c, sid, *step)["revision"] for step in (
+    revisions = [post(c, sid, *step)["revision"] for step in (
         ("edits", {"entry": SPEED, "value": 5}), ("edits", {"entry": SPEED, "value": 6}), ("undo", None),
         ("redo", None), ("edits", {"entry": "tasks.D1.requires.capacity", "value": 600}),
         ("edits", {"entry": "tasks.D1.requires.capacity", "value": 1150}))]
@@ -45,13 +39,13 @@ def test_an_undo_back_to_a_planned_d_brings_its_plan_back_without_a_replan(tmp_p
     c = client(tmp_path)
     first = session(c)
     sid = first["id"]
-    _post(c, sid, "edits", {"entry": SPEED, "value": 2})
-    replanned = _post(c, sid, "replan")
+    post(c, sid, "edits", {"entry": SPEED, "value": 2})
+    replanned = post(c, sid, "replan")
     assert replanned["plan"]["solution"] != first["plan"]["solution"]
-    undone = _post(c, sid, "undo")
+    undone = post(c, sid, "undo")
     assert not undone["stale"] and undone["plan"]["solution"] == first["plan"]["solution"]
     assert undone["solution_id"] == first["solution_id"]
-    redone = _post(c, sid, "redo")  # the D replanned a moment ago: its S, again with no replan
+    redone = post(c, sid, "redo")  # the D replanned a moment ago: its S, again with no replan
     assert not redone["stale"] and redone["plan"]["solution"] == replanned["plan"]["solution"]
     assert c.post(f"/api/sessions/{sid}/foils", json={"foil": ["ambulance1 -> D1"]}).status_code == 200
     again = client(tmp_path).get(f"/api/sessions/{sid}").json()  # a restarted server knows the same
@@ -62,10 +56,10 @@ def test_every_answer_names_the_revision_and_the_plan_it_was_computed_on(tmp_pat
     c = client(tmp_path)
     state = session(c)
     sid = state["id"]
-    _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
-    _post(c, sid, "edits", {"entry": SPEED, "value": 2})
-    state = _post(c, sid, "replan")
-    _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
+    post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
+    post(c, sid, "edits", {"entry": SPEED, "value": 2})
+    state = post(c, sid, "replan")
+    post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
     history = c.get(f"/api/sessions/{sid}/history").json()["history"]
     assert [(h["revision"], h["solution"] == state["solution_id"]) for h in history] == [(0, False), (1, True)]
 
@@ -75,10 +69,10 @@ def test_an_s_prime_better_than_s_is_adopted_and_stays_adopted(tmp_path: Path) -
     state = session(c, "crane.yaml")
     sid = state["id"]
     assert state["plan"]["solution"]["allocation"] == {"L1": ["crane1"]}
-    answer = _post(c, sid, "foils", {"foil": BETTER})
+    answer = post(c, sid, "foils", {"foil": BETTER})
     assert answer["details"]["better_than_system"]
     n = c.get(f"/api/sessions/{sid}").json()["history"][-1]["n"]
-    adopted = _post(c, sid, "adopt", {"answer": n})
+    adopted = post(c, sid, "adopt", {"answer": n})
     assert adopted["plan"]["solution"] == answer["foil_solution"] and not adopted["stale"]
     assert adopted["plan"]["planner"] == "itags (S′ of answer 1 adopted)" and adopted["adopted"] == n
     kinds = [e["kind"] for e in c.get(f"/api/sessions/{sid}/log").json()["events"]]
@@ -87,19 +81,19 @@ def test_an_s_prime_better_than_s_is_adopted_and_stays_adopted(tmp_path: Path) -
     assert r.status_code == 409 and "computed for another D or S" in r.json()["detail"]
     assert crane(tmp_path).get(f"/api/sessions/{sid}").json() == c.get(f"/api/sessions/{sid}").json()
     # an edit and its undo: the adopted S is the plan of that D, and comes back with it
-    _post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 5})
-    assert _post(c, sid, "undo")["plan"]["planner"] == "itags (S′ of answer 1 adopted)"
+    post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 5})
+    assert post(c, sid, "undo")["plan"]["planner"] == "itags (S′ of answer 1 adopted)"
 
 
 def test_only_a_current_better_s_prime_is_adopted(tmp_path: Path) -> None:
     c = crane(tmp_path)
     sid = session(c, "crane.yaml")["id"]
-    _post(c, sid, "foils", {"foil": ["van1 -> L1"]})  # crane1 and van1 together: slower than S
-    _post(c, sid, "foils", {"foil": BETTER})
+    post(c, sid, "foils", {"foil": ["van1 -> L1"]})  # crane1 and van1 together: slower than S
+    post(c, sid, "foils", {"foil": BETTER})
     worse, better = (h["n"] for h in c.get(f"/api/sessions/{sid}").json()["history"])
     r = c.post(f"/api/sessions/{sid}/adopt", json={"answer": worse})
     assert r.status_code == 409 and "does not find S′ better than S" in r.json()["detail"]
-    _post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 9})
+    post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 9})
     r = c.post(f"/api/sessions/{sid}/adopt", json={"answer": better})
     assert r.status_code == 409 and "ask again before adopting" in r.json()["detail"]
     r = c.post(f"/api/sessions/{sid}/adopt", json={"answer": 999})
@@ -110,8 +104,8 @@ def test_a_study_session_keeps_the_planners_plan(tmp_path: Path) -> None:
     corrupt(tmp_path, "study.yaml")
     c = client(tmp_path)
     sid = session(c, "study.yaml")["id"]
-    _post(c, sid, "assess", {"looks_correct": False})
-    _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
+    post(c, sid, "assess", {"looks_correct": False})
+    post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
     n = c.get(f"/api/sessions/{sid}").json()["history"][-1]["n"]
     r = c.post(f"/api/sessions/{sid}/adopt", json={"answer": n})
     assert r.status_code == 409 and "study session keeps the planner's plan" in r.json()["detail"]
@@ -120,7 +114,7 @@ def test_a_study_session_keeps_the_planners_plan(tmp_path: Path) -> None:
 def test_the_last_diagnosis_names_its_revision(tmp_path: Path) -> None:
     c = crane(tmp_path)
     sid = session(c, "crane.yaml")["id"]
-    _post(c, sid, "diagnose", {"foil": ["crane1 -/-> L1", "van1 -> L1"]})
-    state = _post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 9})
+    post(c, sid, "diagnose", {"foil": ["crane1 -/-> L1", "van1 -> L1"]})
+    state = post(c, sid, "edits", {"entry": "robot_types.van.speed", "value": 9})
     last = state["diagnose"]["last"]
     assert last["revision"] == 0 and state["revision"] == 1

@@ -8,19 +8,13 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from console_support import client, corrupt, session
+from console_support import client, corrupt, post, session
 
 from cemrs_console.study import CSV_COLUMNS
 from cemrs_core.plugin import COLUMNS, RepairMade, differences, load_with_truth, parse_entry, score, value_of
 
 FIRST = "Does this plan look correct?"
 
-
-def _post(c: Any, sid: str, tail: str, body: dict[str, Any] | None = None, status: int = 200) -> dict[str, Any]:
-    r = c.post(f"/api/sessions/{sid}/{tail}", json=body or {})
-    assert r.status_code == status, r.text
-    data: dict[str, Any] = r.json()
-    return data
 
 
 @pytest.fixture
@@ -36,8 +30,8 @@ def test_the_truth_never_reaches_the_page(study: tuple[Any, Path]) -> None:
     domain, truth = load_with_truth(path)
     assert truth is not None
     sid = state["id"]
-    _post(c, sid, "assess", {"looks_correct": False})
-    _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
+    post(c, sid, "assess", {"looks_correct": False})
+    post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
     pages = [c.get(f"/api/sessions/{sid}").text, c.get(f"/api/sessions/{sid}/log").text,
              c.get(f"/api/sessions/{sid}/plan").text, c.get("/api/scenarios").text]
     for text in pages:  # (the test's own folder name has the word: look for keys and YAML)
@@ -60,13 +54,13 @@ def test_the_first_question_comes_before_any_explanation_or_repair(study: tuple[
     for tail, body in (("foils", {"foil": ["ambulance1 -> D1"]}),
                        ("edits", {"entry": "robot_types.ambulance.speed", "value": 8}),
                        ("finish", {"looks_correct": True})):
-        detail = _post(c, sid, tail, body, status=409)["detail"]
+        detail = post(c, sid, tail, body, status=409)["detail"]
         assert FIRST in detail
     assert "keeps the planner" in c.put(f"/api/sessions/{sid}/choices", json={"explainer": "cmaoe"}).json()["detail"]
-    assert "study mode does not write" in _post(c, sid, "save", {"confirm": True}, status=409)["detail"]
-    _post(c, sid, "assess", {"looks_correct": True})
-    assert "answered once" in _post(c, sid, "assess", {"looks_correct": False}, status=409)["detail"]
-    _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
+    assert "study mode does not write" in post(c, sid, "save", {"confirm": True}, status=409)["detail"]
+    post(c, sid, "assess", {"looks_correct": True})
+    assert "answered once" in post(c, sid, "assess", {"looks_correct": False}, status=409)["detail"]
+    post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})
 
 
 def test_a_finished_study_writes_the_study_row_scored_by_the_core(study: tuple[Any, Path], tmp_path: Path) -> None:
@@ -74,20 +68,20 @@ def test_a_finished_study_writes_the_study_row_scored_by_the_core(study: tuple[A
     domain, truth = load_with_truth(path)
     assert truth is not None
     sid = session(c, "wrong.yaml", label="P07")["id"]
-    _post(c, sid, "assess", {"looks_correct": False})
-    on_d3 = _post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})["system"]["allocation"]["D3"]
+    post(c, sid, "assess", {"looks_correct": False})
+    on_d3 = post(c, sid, "foils", {"foil": ["ambulance1 -> D1"]})["system"]["allocation"]["D3"]
     absent = next(r for r in ("firetruck1", "dumptruck1", "firetruck2") if r not in on_d3)
     assert c.post(f"/api/sessions/{sid}/foils", json={"foil": [f"D3: {absent} => ambulance1"]}).status_code == 400
     repairs = []
     for entry, value in truth.entries:  # fix every injected error ...
-        _post(c, sid, "edits", {"entry": entry.path, "value": value})
+        post(c, sid, "edits", {"entry": entry.path, "value": value})
         repairs.append(RepairMade(entry, value_of(domain, entry), value))
     wrong = parse_entry("robot_types.firetruck.speed", domain)  # ... and make one right value wrong, then undo it
-    _post(c, sid, "edits", {"entry": wrong.path, "value": 3})
-    _post(c, sid, "undo")
+    post(c, sid, "edits", {"entry": wrong.path, "value": 3})
+    post(c, sid, "undo")
     repairs += [RepairMade(wrong, 7.0, 3.0), RepairMade(wrong, 3.0, 7.0)]
-    _post(c, sid, "replan")
-    state = _post(c, sid, "finish", {"looks_correct": True})
+    post(c, sid, "replan")
+    state = post(c, sid, "finish", {"looks_correct": True})
     assert state["study"] == {"assessed": False, "finished": True}
 
     with (tmp_path / "console.runs.csv").open() as f:
@@ -109,12 +103,12 @@ def test_a_finished_study_writes_the_study_row_scored_by_the_core(study: tuple[A
 def test_a_finished_session_takes_nothing_more(study: tuple[Any, Path]) -> None:
     c, _ = study
     sid = session(c, "wrong.yaml")["id"]
-    _post(c, sid, "assess", {"looks_correct": True})
-    _post(c, sid, "finish", {"looks_correct": False})
+    post(c, sid, "assess", {"looks_correct": True})
+    post(c, sid, "finish", {"looks_correct": False})
     for tail, body in (("foils", {"foil": ["ambulance1 -> D1"]}),
                        ("edits", {"entry": "robot_types.ambulance.speed", "value": 8}),
                        ("finish", {"looks_correct": True})):
-        assert "finished" in _post(c, sid, tail, body, status=409)["detail"]
+        assert "finished" in post(c, sid, tail, body, status=409)["detail"]
     assert c.post("/api/sessions", json={"scenario": "wrong.yaml", "resume": True}).json()["id"] != sid
 
 
@@ -122,8 +116,8 @@ def test_an_error_free_scenario_scores_a_correct_first_answer(tmp_path: Path) ->
     corrupt(tmp_path, "clean.yaml", errors=(0, 0, 0))
     c = client(tmp_path)
     sid = session(c, "clean.yaml")["id"]
-    _post(c, sid, "assess", {"looks_correct": True})
-    _post(c, sid, "finish", {"looks_correct": True})
+    post(c, sid, "assess", {"looks_correct": True})
+    post(c, sid, "finish", {"looks_correct": True})
     with (tmp_path / "console.runs.csv").open() as f:
         row = next(csv.DictReader(f))
     assert (row["IDP"], row["IDA"], row["RTE"], row["repairs"], row["UE"]) == ("1", "1", "", "0", "")
@@ -136,8 +130,8 @@ def test_the_console_csv_goes_through_the_study_report(study: tuple[Any, Path], 
     c, _ = study
     for answer in (False, True):
         sid = session(c, "wrong.yaml")["id"]
-        _post(c, sid, "assess", {"looks_correct": answer})
-        _post(c, sid, "finish", {"looks_correct": answer})
+        post(c, sid, "assess", {"looks_correct": answer})
+        post(c, sid, "finish", {"looks_correct": answer})
     rows = read_rows(tmp_path / "console.runs.csv")
     assert [r.operator for r in rows] == ["person", "person"]
     written = write_report(tmp_path / "report", rows)

@@ -9,7 +9,7 @@ import re
 from collections.abc import Sequence
 
 import pytest
-from conftest import TINY
+from conftest import BETTER, CRANE, TINY, WEAK
 from explain_support import (
     SCENARIOS,
     context,
@@ -189,23 +189,14 @@ def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
     # quicker. Built so, the test does not depend on how close default ITAGS gets to the optimum on any scenario.
     from explain_support import PLUGINS
 
-    domain = Domain.model_validate({
-        "traits": ["capacity"], "map": {"bounds": [0, 0, 1000, 1000]},
-        "robot_types": {"crane": {"speed": 1, "traits": {"capacity": 10}},
-                        "van": {"speed": 10, "traits": {"capacity": 5}}},
-        "robots": [{"name": "crane1", "type": "crane", "start": [0, 0]},
-                   {"name": "van1", "type": "van", "start": [10, 0]},
-                   {"name": "van2", "type": "van", "start": [20, 0]}],
-        "tasks": [{"name": "L1", "origin": [500, 500], "destination": [900, 900], "duration": 60,
-                   "requires": {"capacity": 10}}],
-    })
-    planner = PLUGINS.planner("itags", {"w_apr": "1", "w_nsq": "0", "goal_nodes": "0", "improve_seconds": "0"})
+    domain = Domain.model_validate(CRANE)
+    planner = PLUGINS.planner("itags", WEAK)
     base = context()
     ctx = type(base)(planner=planner, planner_name="itags", comparator=base.comparator, filter=base.filter,
                      renderer=base.renderer, threshold=base.threshold)
     system = pipeline.plan(domain, planner, "itags")
     assert system.allocation["L1"] == ["crane1"]
-    questions = [parse_foil(q, domain) for q in ("crane1 -/-> L1", "van1 -> L1", "van2 -> L1")]
+    questions = [parse_foil(q, domain) for q in BETTER]
     e = pipeline.explain(domain, system, questions, PLUGINS.explainer("cemrs"), "cemrs", ctx)
     assert e.feasible and e.details["better_than_system"]
     span = factor(e, "makespan")

@@ -116,15 +116,20 @@ def _operator(out: _Claims, view: dict[str, Any], of: str) -> None:
             continue
         out.add("robot_makespan", r["system"], r["robot"], of="system")
         out.add("robot_makespan", r["foil"], r["robot"], of=of)
-        for name in PARTS:
-            part = r["parts"][name]
-            if part["shown"]:
-                out.add(name, part["system"], r["robot"], of="system")
-                out.add(name, part["foil"], r["robot"], of=of)
-        if r["parts"]["travel"]["shown"]:
-            out.add("distance", r["parts"]["travel"]["distance_system"], r["robot"], of="system")
-            out.add("distance", r["parts"]["travel"]["distance_foil"], r["robot"], of=of)
+        _parts(out, r, of, "shown")
 
+
+
+def _parts(out: _Claims, r: dict[str, Any], of: str, key: str) -> None:
+    """A robot's travel, work and waiting (and its distance) where ``key`` says the text shows them."""
+    for name in PARTS:
+        part = r["parts"][name]
+        if part[key]:
+            out.add(name, part["system"], r["robot"], of="system")
+            out.add(name, part["foil"], r["robot"], of=of)
+    if r["parts"]["travel"][key]:
+        out.add("distance", r["parts"]["travel"]["distance_system"], r["robot"], of="system")
+        out.add("distance", r["parts"]["travel"]["distance_foil"], r["robot"], of=of)
 
 def _schedule(out: _Claims, view: dict[str, Any], of: str, style: str) -> None:
     """The makespans, the shown robots and their tasks of one comparison with S."""
@@ -151,14 +156,7 @@ def _schedule(out: _Claims, view: dict[str, Any], of: str, style: str) -> None:
         if style == "paper":
             continue
         if r["critical"]:
-            for name in PARTS:
-                part = r["parts"][name]
-                if part["critical"]:
-                    out.add(name, part["system"], r["robot"], of="system")
-                    out.add(name, part["foil"], r["robot"], of=of)
-            if r["parts"]["travel"]["critical"]:
-                out.add("distance", r["parts"]["travel"]["distance_system"], r["robot"], of="system")
-                out.add("distance", r["parts"]["travel"]["distance_foil"], r["robot"], of=of)
+            _parts(out, r, of, "critical")
         for s in r["starts"]:
             out.add("start", s["system"], s["task"], of="system")
             out.add("start", s["foil"], s["task"], of=of)
