@@ -69,7 +69,9 @@ def test_the_chosen_explainer_pack_and_z_answer(make_client: Any) -> None:
     assert state["choices"]["explainer"] == "cmaoe" and not state["stale"]  # S needs no new plan for that
     answer = c.post(f"/api/sessions/{sid}/foils", json={"foil": ["D3: dumptruck1 => ambulance1"]}).json()
     assert answer["explainer"] == "cmaoe" and answer["threshold"] == 0.3
-    assert "Where each robot's tasks took less (Decrease) or more (Increase) time:" in answer["text"]
+    # CMAoE's own wording: the closest feasible plan (ambulance1 alone cannot cover D3), its table captioned
+    assert answer["text"].startswith("The closest feasible plan that answers your question takes ")
+    assert "How much less (Decrease) or more (Increase) time each robot's tasks take in it:" in answer["text"]
 
 
 def test_questions_read_in_either_form(make_client: Any) -> None:
