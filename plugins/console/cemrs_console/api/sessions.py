@@ -10,6 +10,7 @@ from cemrs_console.api.common import console, json_of
 from cemrs_console.api.models import ERRORS, ChoicesIn, NewSession, SaveIn, SaveOut, SessionState, json_doc
 from cemrs_console.errors import NotFound
 from cemrs_console.views import grid_png
+from cemrs_console.words import labels as pack_labels
 
 router = APIRouter(prefix="/api", responses=ERRORS)
 
@@ -20,6 +21,15 @@ def plugins(request: Request) -> dict[str, Any]:
     defaults of new sessions, and whether the core's diagnosis is there."""
     c = console(request)
     return {**c.engines.installed(), "defaults": c.config.defaults.to_json(), "diagnose": c.diagnose_available}
+
+
+@router.get("/labels/{pack}", tags=["meta"], summary="The page's labels in a template pack's words")
+def labels(pack: str, request: Request) -> dict[str, Any]:
+    """`labels`: every key the page uses, from the pack's `console_labels` template, the English
+    pack's text where the pack has none (those keys are `missing`); `problems`: one line for
+    each part of the pack's template that was refused (the page then reads English there)."""
+    c = console(request)
+    return pack_labels(c.plugins, pack, c.config.template_dir)
 
 
 @router.get("/scenarios", tags=["meta"], summary="Scenarios a session may open")

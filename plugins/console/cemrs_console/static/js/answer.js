@@ -5,6 +5,7 @@
 import { renderGantt } from "./gantt.js";
 import { renderMap } from "./map.js";
 import { clear, clock, entryName, h, minutes } from "./util.js";
+import { t } from "./words.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -66,12 +67,13 @@ export function prose(segments, chip, attrs = {}) {
 // A value of D in a sentence: a button that opens that value's editor in the tables.
 export function chipMaker(openEntry) {
   return (part) => h("button", { type: "button", class: "chip", dataset: { chip: part.entry },
-    "aria-label": `Edit ${entryName(part.entry)}, ${part.text.trim()}`, title: `Edit ${entryName(part.entry)}`,
+    "aria-label": t("chip.edit", { name: entryName(part.entry), value: part.text.trim() }),
+    title: t("chip.edit_title", { name: entryName(part.entry) }),
     onclick: () => openEntry(part.entry) }, part.text);
 }
 
 function oldValue(part) {
-  return h("span", { class: "chip old", title: "the value when this answer was computed" }, part.text);
+  return h("span", { class: "chip old", title: t("chip.old") }, part.text);
 }
 
 // A visible line above a figure's drawing, saying what it shows.
@@ -99,9 +101,8 @@ export function renderAnswer(view) {
   const box = clear($("answer"));
   if (!doc) {
     $("foil-makespan").textContent = "";
-    placeholder(view, "Build a foil with the matrix A′ (or a robot, then a task, on a map) and Ask: S′ appears here, beside S.",
-      "Map of the scene (S′ appears here)");
-    box.append(h("p", { class: "placeholder", text: "The explanation appears here." }));
+    placeholder(view, t("answer.none_gantt"), t("answer.none_map"));
+    box.append(h("p", { class: "placeholder", text: t("answer.none") }));
     return;
   }
   const foil = doc.foil_solution;
@@ -110,44 +111,44 @@ export function renderAnswer(view) {
   const nearest = !doc.feasible && details.nearest && details.nearest.found && details.nearest.solution ? details.nearest : null;
   if (view.outdated) {
     $("foil-makespan").textContent = "";
-    placeholder(view, "No S′ drawn: the answer below is out of date.", "Map of the scene (the answer shown is out of date)");
+    placeholder(view, t("answer.outdated_gantt"), t("answer.outdated_map"));
   } else if (foil && foil.feasible) {
-    $("foil-makespan").textContent = `makespan ${minutes(foil.makespan)} min (${percent(foil.makespan, system)})`;
+    $("foil-makespan").textContent = t("answer.makespan", { minutes: minutes(foil.makespan), change: percent(foil.makespan, system) });
     renderMap($("map-f"), { domain: st.domain, solution: foil, colours: view.colours, sessionId: st.id,
-      caption: "Map of S′", onPick: view.onPick, selected: view.selected });
+      caption: t("answer.map"), onPick: view.onPick, selected: view.selected });
     renderGantt($("gantt-f"), { domain: st.domain, solution: foil, colours: view.colours, span: view.span, reference: system,
-      caption: "Gantt chart of S′" });
+      caption: t("answer.gantt") });
   } else if (nearest) {
     // S' is infeasible; the plan drawn is the nearest feasible one the answer names
-    const what = "The nearest feasible plan to your foil, not S′ (S′ is infeasible)";
-    $("foil-makespan").textContent = `infeasible · nearest feasible plan ${minutes(nearest.makespan)} min (${percent(nearest.makespan, system)})`;
+    const what = t("answer.nearest");
+    $("foil-makespan").textContent = t("answer.nearest_makespan", { minutes: minutes(nearest.makespan),
+      change: percent(nearest.makespan, system) });
     renderMap($("map-f"), { domain: st.domain, solution: nearest.solution, colours: view.colours, sessionId: st.id,
-      caption: `Map of the nearest feasible plan (not S′)`, onPick: view.onPick, selected: view.selected });
+      caption: t("answer.nearest_map"), onPick: view.onPick, selected: view.selected });
     caption($("map-f"), what);
     renderGantt($("gantt-f"), { domain: st.domain, solution: nearest.solution, colours: view.colours, span: view.span,
-      reference: system, caption: "Gantt chart of the nearest feasible plan (not S′)" });
-    caption($("gantt-f"), `${what}: makespan ${minutes(nearest.makespan)} min`);
+      reference: system, caption: t("answer.nearest_gantt") });
+    caption($("gantt-f"), t("answer.nearest_caption", { what, minutes: minutes(nearest.makespan) }));
   } else {
-    $("foil-makespan").textContent = "infeasible";
+    $("foil-makespan").textContent = t("answer.infeasible");
     // an infeasible foil has no routes: its map still shows where everything is
     renderMap($("map-f"), { domain: st.domain, solution: foil || { feasible: false }, colours: view.colours, sessionId: st.id,
-      caption: "Map of S′", onPick: view.onPick, selected: view.selected });
-    clear($("gantt-f")).append(h("p", { class: "placeholder", text: "S′ is infeasible: the explanation says why." }));
+      caption: t("answer.map"), onPick: view.onPick, selected: view.selected });
+    clear($("gantt-f")).append(h("p", { class: "placeholder", text: t("answer.infeasible_gantt") }));
   }
 
   const at = st.history.findIndex((x) => x.n === view.answerN);
   const item = st.history[at];
-  const revision = view.basis ? ` · D rev ${view.basis.revision}` : "";
-  box.append(h("h3", { id: "answer-title", tabindex: -1 }, at >= 0 ? `Answer ${at + 1}` : "Answer",
+  const revision = view.basis ? ` · ${t("answer.revision", { revision: view.basis.revision })}` : "";
+  box.append(h("h3", { id: "answer-title", tabindex: -1 }, at >= 0 ? t("answer.title_n", { n: at + 1 }) : t("answer.title"),
     h("span", { class: "meta", text: ` ${doc.explainer} · Z ${doc.threshold}${item ? ` · ${item.templates}` : ""}${revision}` })));
   if (view.outdated) {
-    box.append(h("p", { class: "outdated", id: "answer-outdated" }, h("span", { class: "badge warn", text: "out of date" }),
-      ` This answer was ${view.outdated}. Its S′ is not drawn${details.better_than_system ? " and cannot be adopted" : ""}` +
-      ", and its values are those of then; ask again for D as it is now."));
+    box.append(h("p", { class: "outdated", id: "answer-outdated" }, h("span", { class: "badge warn", text: t("outdated.badge") }),
+      " ", t(details.better_than_system ? "answer.outdated_better" : "answer.outdated", { why: view.outdated })));
   }
   if (item && item.worded) {
-    box.append(h("ul", { class: "questions", "aria-label": "The questions" },
-      ...item.worded.split("\n").filter(Boolean).map((q) => h("li", { text: q.replace(/^Q:\s*/, "") }))));
+    box.append(h("ul", { class: "questions", "aria-label": t("answer.questions") },
+      ...item.worded.split("\n").filter(Boolean).map((q) => h("li", { text: unprefixed(q, t("answer.question_prefix")) }))));
   }
   const segments = doc.segments && doc.segments.length ? doc.segments : [{ text: doc.text }];
   // an answer out of date shows D's values of then: plain text, not editors of today's values
@@ -156,16 +157,21 @@ export function renderAnswer(view) {
   for (const note of doc.notes) box.append(h("p", { class: "note", text: note }));
 }
 
+// The pack's questions template starts each line with its "Q:"; the list shows the questions alone.
+function unprefixed(line, prefix) {
+  return line.startsWith(prefix) ? line.slice(prefix.length).trimStart() : line;
+}
+
 // S' better than S: the planner missed it, and S' can become the session's plan.
 function adoptOffer(view, foil, system) {
-  const why = view.outdated ? "This answer is out of date."
-    : view.state.stale ? "D or the planner changed: replan first."
-    : view.answerN === null ? "Saving the answer…"
+  const why = view.outdated ? t("adopt.outdated")
+    : view.state.stale ? t("adopt.stale")
+    : view.answerN === null ? t("adopt.saving")
     : view.blocked || null;
   const offer = h("div", { class: "adopt" }, h("p", {
-    text: `S′ takes ${minutes(foil.makespan)} min, ${minutes(system - foil.makespan)} min less than S: the planner missed it.` }));
+    text: t("adopt.offer", { minutes: minutes(foil.makespan), less: minutes(system - foil.makespan) }) }));
   const button = h("button", { type: "button", id: "adopt", class: "primary", disabled: Boolean(why),
-    "aria-describedby": why ? "adopt-why" : null, onclick: () => view.adopt(view.answerN) }, "Use this plan as S");
+    "aria-describedby": why ? "adopt-why" : null, onclick: () => view.adopt(view.answerN) }, t("adopt.button"));
   offer.append(button);
   if (why) offer.append(h("span", { id: "adopt-why", class: "note", text: ` ${why}` }));
   return offer;
@@ -173,15 +179,18 @@ function adoptOffer(view, foil, system) {
 
 export function renderHistory(st, current, show) {
   const list = clear($("history"));
-  if (!st.history.length) list.append(h("li", { class: "empty", text: "No question asked yet." }));
+  if (!st.history.length) list.append(h("li", { class: "empty", text: t("history.none") }));
   st.history.forEach((item, i) => {
     const [s, f] = item.makespans || [null, null];
-    const outcome = item.error ? `refused: ${item.error}` : item.feasible ? `feasible, ${minutes(f)} min (S ${minutes(s)})` : "infeasible";
-    const earlier = item.revision !== st.revision ? " (an earlier D)" : item.solution !== st.solution_id ? " (another S)" : "";
+    const outcome = item.error ? t("history.refused", { error: item.error })
+      : item.feasible ? t("history.feasible", { minutes: minutes(f), system: minutes(s) }) : t("history.infeasible");
+    const earlier = item.revision !== st.revision ? ` ${t("history.earlier_d")}`
+      : item.solution !== st.solution_id ? ` ${t("history.another_s")}` : "";
     const text = `${i + 1}. ${clock(item.at)} · ${item.foil.join("; ")} · ${outcome}`;
     const button = h("button", { type: "button", class: `history-item${item.n === current ? " current" : ""}${earlier ? " earlier" : ""}`,
       disabled: Boolean(item.error), "aria-current": item.n === current ? "true" : null, dataset: { n: item.n },
-      onclick: () => show(item.n) }, text, " ", h("span", { class: "revision", text: `D rev ${item.revision}${earlier}` }));
+      onclick: () => show(item.n) }, text, " ", h("span", { class: "revision",
+        text: `${t("answer.revision", { revision: item.revision })}${earlier}` }));
     list.prepend(h("li", {}, button)); // newest first
   });
 }

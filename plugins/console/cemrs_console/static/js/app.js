@@ -11,6 +11,7 @@ import { fill, hashSession, listSessions, newSessionDialog } from "./sessions.js
 import { showGate } from "./study.js";
 import { bindTabs, renderEdits, renderTasks, renderTypes, selectTab } from "./tables.js";
 import { api, clear, entryName, entryTab, entryValue, h, keepFocus, minutes, num, robotColours, traitList } from "./util.js";
+import { loadWords, t, wordsPack } from "./words.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -63,10 +64,10 @@ function outdated(basis, n = null) {
   const st = app.state;
   if (!basis) return null;
   if (basis.revision !== st.revision) {
-    return `computed for an earlier D (D rev ${basis.revision}; D is now rev ${st.revision})`;
+    return t("outdated.revision", { then: basis.revision, now: st.revision });
   }
   if (basis.solution && basis.solution !== st.solution_id) {
-    return n !== null && st.adopted === n ? "its S′ is now S (adopted)" : "computed for another plan S";
+    return n !== null && st.adopted === n ? t("outdated.adopted") : t("outdated.solution");
   }
   return null;
 }
@@ -91,8 +92,8 @@ function diagnosisShown() {
 // --- what can be done now -------------------------------------------------------------
 function editBlocked() {
   const st = app.state;
-  if (st.study && st.study.finished) return "This study scenario is finished.";
-  if (st.study && st.study.assessed === null) return "Answer the question on the right first.";
+  if (st.study && st.study.finished) return t("blocked.finished");
+  if (st.study && st.study.assessed === null) return t("blocked.assess");
   return null;
 }
 
@@ -100,12 +101,35 @@ function askBlocked() {
   const st = app.state;
   const blocked = editBlocked();
   if (blocked) return blocked;
-  if (st.stale) return "D changed since S was planned: replan before asking a foil.";
-  if (!st.plan.solution.feasible) return "S is infeasible, so there is no plan to contrast a foil with: correct D and replan.";
+  if (st.stale) return t("blocked.stale");
+  if (!st.plan.solution.feasible) return t("blocked.infeasible");
   return null;
 }
 
 const colours = () => robotColours(app.state.domain);
+
+// --- the page's words ----------------------------------------------------------------
+// The labels of the session's pack, loaded once it changes (another session, the Pack
+// selector, another tab's choice); gives the pack's problems (each one line), [] if none.
+let wanted = null;
+
+async function wordsFor(state, background = false) {
+  const pack = state.choices.templates;
+  if (pack === wordsPack() || (background && pack === wanted)) return [];
+  wanted = pack;
+  try {
+    const problems = await loadWords(pack);
+    if (background && app.state) {
+      render(app.state); // drawn in the words of before: again in the pack's
+      if (problems.length) message(problems.join(" "), "error", near.system);
+    }
+    return problems;
+  } catch (err) {
+    return [err.message];
+  } finally {
+    if (wanted === pack) wanted = null;
+  }
+}
 
 // --- drawing ------------------------------------------------------------------------
 function render(state) {
@@ -120,7 +144,8 @@ function render(state) {
     app.finishing = false;
     message(""); // a message never outlives its session
   }
-  document.title = `cemrs console · ${state.domain.name}`;
+  wordsFor(state, true);
+  document.title = t("page.title_scenario", { scenario: state.domain.name });
   keepFocus(() => {
     renderHeader(state);
     renderSystem(state);
@@ -182,30 +207,33 @@ function revealed() {
 
 function renderSystem(st) {
   const solution = st.plan.solution;
-  $("makespan").textContent = `${solution.feasible ? `makespan ${minutes(solution.makespan)} min` : "infeasible"} · D rev ${st.revision}`;
+  $("makespan").textContent = `${solution.feasible ? t("system.makespan", { minutes: minutes(solution.makespan) }) : t("system.infeasible")}` +
+    ` · ${t("answer.revision", { revision: st.revision })}`;
   $("stale").hidden = !st.stale;
   renderMap($("map-s"), { domain: st.domain, solution, colours: colours(), sessionId: st.id,
-    caption: "Map of S", onPick: (kind, name) => app.builder.mapPick(kind, name), selected: app.builder?.selected });
+    caption: t("system.map"), onPick: (kind, name) => app.builder.mapPick(kind, name), selected: app.builder?.selected });
   const side = clear($("s-side"));
   side.append(h("p", { class: "scenario", text: st.domain.name }));
   if (!solution.feasible) {
-    side.append(h("p", { class: "warn", text: "No feasible plan:" }),
+    side.append(h("p", { class: "warn", text: t("system.no_plan") }),
       h("ul", { class: "causes" }, ...st.causes.map((c) => h("li", { text: c }))));
   }
   // the robots' colours, with their type's speed and traits: what S rests on
-  const who = h("ul", { class: "legend", "aria-label": "Robots" });
+  const who = h("ul", { class: "legend", "aria-label": t("system.robots") });
   for (const r of st.domain.robots) {
     const type = st.domain.robot_types[r.type];
     who.append(h("li", { dataset: { robot: r.name } }, h("span", { class: "swatch", style: `background:${colours()[r.name]}` }),
-      h("span", { text: r.name }), h("span", { class: "type", text: `${r.type} · ${num(type.speed)} m/s · ${traitList(st.domain, type.traits)}` })));
+      h("span", { text: r.name }), h("span", { class: "type",
+        text: `${r.type} · ${entryValue(".speed", type.speed)} · ${traitList(st.domain, type.traits)}` })));
   }
   side.append(who);
   if (st.domain.precedence.length) {
-    side.append(h("p", { class: "note", text: "Task network: " + st.domain.precedence.map(([a, b]) => `${a} before ${b}`).join(", ") }));
+    const pairs = st.domain.precedence.map(([a, b]) => t("builder.order", { first: a, second: b })).join(", ");
+    side.append(h("p", { class: "note", text: t("system.network", { pairs }) }));
   }
-  side.append(h("p", { class: "note", text: `Planned by ${st.plan.planner}. ${st.study ? "Study mode." : ""}` }));
+  side.append(h("p", { class: "note", text: t(st.study ? "system.planned_study" : "system.planned", { planner: st.plan.planner }) }));
   if (solution.feasible) {
-    renderGantt($("gantt-s"), { domain: st.domain, solution, colours: colours(), span: span(), caption: "Gantt chart of S" });
+    renderGantt($("gantt-s"), { domain: st.domain, solution, colours: colours(), span: span(), caption: t("system.gantt") });
   } else {
     clear($("gantt-s"));
   }
@@ -235,8 +263,8 @@ function closeEditors() {
 
 function renderSandbox(st) {
   const gate = showGate($("study-gate"), st, app.finishing, {
-    assess: (yes) => post("/assess", { looks_correct: yes }, "Thank you. The sandbox is open: ask foils and correct D.", near.ask),
-    finish: (yes) => post("/finish", { looks_correct: yes }, "Recorded. This scenario is finished.", near.gate),
+    assess: (yes) => post("/assess", { looks_correct: yes }, t("msg.assessed"), near.ask),
+    finish: (yes) => post("/finish", { looks_correct: yes }, t("msg.finished"), near.gate),
     back: () => { app.finishing = false; render(app.state); },
   });
   $("sandbox-body").hidden = gate;
@@ -251,11 +279,11 @@ function renderSandbox(st) {
   const node = $("diagnosis");
   // diagnosis.js: ``blocked`` (a reason, or null) turns its Set buttons off; ``outdated`` says why it no
   // longer holds; ``openEntry`` makes a chip of its segments open a value's editor, as the answer's do
-  renderDiagnosis(node, doc, { edit, blocked: editBlocked() || (late ? `Out of date: ${late}` : null), outdated: late,
+  renderDiagnosis(node, doc, { edit, blocked: editBlocked() || (late ? t("diagnosis.set_off", { why: late }) : null), outdated: late,
     revision: st.revision, openEntry: late ? null : openEntry });
   if (late && !node.querySelector(".outdated")) {
-    node.prepend(h("p", { class: "outdated" }, h("span", { class: "badge warn", text: "out of date" }),
-      ` This diagnosis was ${late}: its Set buttons are off. Diagnose again for D as it is now.`));
+    node.prepend(h("p", { class: "outdated" }, h("span", { class: "badge warn", text: t("outdated.badge") }),
+      " ", t("diagnosis.outdated", { why: late })));
   }
 }
 
@@ -266,7 +294,7 @@ async function showAnswer(n) {
   app.answerN = n;
   render(app.state);
   const late = outdated(answerBasis(), n);
-  if (late) message(`This answer was ${late}; it is shown for reading only.`, "info", near.answer);
+  if (late) message(t("msg.read_only", { why: late }), "info", near.answer);
 }
 
 // A chip of the answer: the tab that holds the value, its editor open, its input focused.
@@ -276,7 +304,7 @@ function openEntry(entry) {
   if (!button) return;
   button.scrollIntoView({ block: "center" });
   if (button.disabled) {
-    message(`${entryName(entry)} cannot be edited now: ${editBlocked() || "the session is busy"}`, "info", near.entry(entry));
+    message(t("msg.not_editable", { name: entryName(entry), why: editBlocked() || t("msg.busy") }), "info", near.entry(entry));
     return;
   }
   button.click();
@@ -302,18 +330,18 @@ async function ask(shorts) {
     render(state);
   }
   const foil = doc.foil_solution;
-  const said = doc.feasible && foil ? `S′ takes ${minutes(foil.makespan)} min, S ${minutes(doc.system.makespan)} min`
-    : "the foil is infeasible";
-  message(`Answered: ${said}. The answer is below the Gantt chart of S′.`, "ok", near.ask);
+  message(doc.feasible && foil ? t("msg.answered", { foil: minutes(foil.makespan), system: minutes(doc.system.makespan) })
+    : t("msg.answered_infeasible"), "ok", near.ask);
 }
 
 const edit = (entry, value) => post("/edits", { entry, value },
-  `${entryName(entry)} set to ${entryValue(entry, value)}. S is out of date until you replan (or undo).`, near.entry(entry),
-  (text) => `${entryName(entry)} not set to ${num(value)}: ${text.replace(`${entry} = ${num(value)}: `, "").replace(`, got ${num(value)}`, "")}`);
-const undo = () => post("/undo", {}, (st) => `Undone: D rev ${st.revision}${st.stale ? "; replan for S" : ", planned before: its S is back"}.`);
-const redo = () => post("/redo", {}, (st) => `Redone: D rev ${st.revision}${st.stale ? "; replan for S" : ", planned before: its S is back"}.`);
-const replan = () => post("/replan", {}, "S planned again for D as it is now.");
-const adopt = (n) => post("/adopt", { answer: n }, "S′ is now the plan S.", near.system);
+  () => t("msg.set", { name: entryName(entry), value: entryValue(entry, value) }), near.entry(entry),
+  (text) => t("msg.not_set", { name: entryName(entry), value: num(value),
+    why: text.replace(`${entry} = ${num(value)}: `, "").replace(`, got ${num(value)}`, "") }));
+const undo = () => post("/undo", {}, (st) => t(st.stale ? "msg.undone_stale" : "msg.undone_planned", { revision: st.revision }));
+const redo = () => post("/redo", {}, (st) => t(st.stale ? "msg.redone_stale" : "msg.redone_planned", { revision: st.revision }));
+const replan = () => post("/replan", {}, () => t("msg.replanned"));
+const adopt = (n) => post("/adopt", { answer: n }, () => t("msg.adopted"), near.system);
 
 // The foil being built, else the last one asked; an infeasible S needs none.
 async function runDiagnosis() {
@@ -322,17 +350,17 @@ async function runDiagnosis() {
   const foil = app.builder.draft.length ? app.builder.draft.map((d) => d.short)
     : asked.length ? asked[asked.length - 1].foil : [];
   if (!foil.length && st.plan.solution.feasible) {
-    message("Build or ask a foil first: the diagnosis looks for the values of D under which it would win.", "error", near.ask);
+    message(t("msg.diagnose_foil"), "error", near.ask);
     return;
   }
-  message("Diagnosing: trying values of D one at a time, then in pairs…", "progress", near.diagnosis);
+  message(t("msg.diagnosing"), "progress", near.diagnosis);
   const basis = { revision: st.revision, solution: st.solution_id };
   const doc = await act(() => api("POST", path("/diagnose"), { foil }), near.diagnosis);
   if (!doc) return; // act showed the error in the progress message's place
   app.diagnosis = doc;
   app.diagnosisBasis = basis;
   await reload();
-  message("Diagnosis below the answer.", "ok", near.diagnosis);
+  message(t("msg.diagnosed"), "ok", near.diagnosis);
   $("diagnosis").scrollIntoView({ block: "nearest" });
 }
 
@@ -340,11 +368,12 @@ async function save(confirmed = false) {
   try {
     const result = await api("POST", path("/save"), { confirm: confirmed });
     await reload(); // first, so the page is settled (no editor closed under the user) when the message shows
-    message(`Saved D to ${result.path}${result.backup ? `; the file as it was is kept as ${result.backup}` : ""}.`, "ok", near.system);
+    message(result.backup ? t("msg.saved_backup", { path: result.path, backup: result.backup }) : t("msg.saved", { path: result.path }),
+      "ok", near.system);
   } catch (err) {
     if (err.status === 409 && err.extra.confirm && !confirmed) {
-      if (window.confirm(`${err.message}.\n\nOverwrite it?`)) await save(true);
-      else message("Not saved.", "info", near.system);
+      if (window.confirm(t("msg.overwrite", { why: err.message }))) await save(true);
+      else message(t("msg.not_saved"), "info", near.system);
     } else {
       message(err.message, "error", near.system);
     }
@@ -354,8 +383,10 @@ async function save(confirmed = false) {
 async function choose(changes) {
   const state = await act(() => api("PUT", path("/choices"), changes));
   if (state) {
+    const problems = await wordsFor(state);
     render(state);
-    message(`Choice kept for this session${state.stale ? "; S is out of date until you replan" : ""}.`, "ok", near.system);
+    if (problems.length) message(problems.join(" "), "error", near.system);
+    else message(t(state.stale ? "msg.chosen_stale" : "msg.chosen"), "ok", near.system);
   } else {
     render(app.state); // put the selects back as the session has them
   }
@@ -369,8 +400,10 @@ async function reload() {
 // --- sessions -----------------------------------------------------------------------
 async function open(sid) {
   try {
-    render(await api("GET", `/api/sessions/${sid}`));
-    message("");
+    const state = await api("GET", `/api/sessions/${sid}`);
+    const problems = await wordsFor(state);
+    render(state);
+    message(problems.join(" "), problems.length ? "error" : "info");
   } catch (err) {
     message(err.message, "error");
     if (err.status === 404) await start({ resume: true });
@@ -382,13 +415,16 @@ async function start(body) {
   const state = await act(() => api("POST", "/api/sessions", body));
   if (!state) return;
   history.replaceState(null, "", `#s=${state.id}`);
+  const problems = await wordsFor(state);
   render(state);
+  if (problems.length) message(problems.join(" "), "error", near.system);
   await listSessions(state.id);
 }
 
 // --- start ------------------------------------------------------------------------
 async function boot() {
   app.installed = await api("GET", "/api/plugins");
+  // the session's pack words the page before its first drawing (open and start load it)
   const lists = { planner: app.installed.planners, explainer: app.installed.explainers, templates: app.installed.template_packs };
   for (const [key, names] of Object.entries(lists)) {
     fill($(`choice-${key}`), names);
@@ -398,7 +434,7 @@ async function boot() {
   $("choice-threshold").addEventListener("change", (e) => {
     const z = Number(e.target.value);
     if (e.target.value !== "" && z >= 0) choose({ threshold: z });
-    else { message("Z is a number >= 0.", "error", near.system); render(app.state); }
+    else { message(t("msg.z"), "error", near.system); render(app.state); }
   });
   app.builder = new Builder($("builder"), {
     parse: (text) => api("POST", path("/parse"), { text }),

@@ -3,11 +3,13 @@
 
 import { applyFoil, clear, h, keepFocus, questionText, shortOf, taskTip } from "./util.js";
 import { attachTip } from "./tooltip.js";
+import { t } from "./words.js";
 
+// read when drawn, so that they are in the words of the pack loaded then
 const HINTS = {
-  assign: "A cell puts a robot on a task or takes it off; on a map: a robot, then a task.",
-  swap: "Click a robot doing a task, then the one to do it instead.",
-  order: "Click the task S does first, then the one you would have first.",
+  assign: () => t("builder.hint_assign"),
+  swap: () => t("builder.hint_swap"),
+  order: () => t("builder.hint_order"),
 };
 
 export class Builder {
@@ -22,7 +24,7 @@ export class Builder {
   }
 
   setState(state, blocked) {
-    const names = (st) => (st ? JSON.stringify([st.domain.robots.map((r) => r.name), st.domain.tasks.map((t) => t.name)]) : "");
+    const names = (st) => (st ? JSON.stringify([st.domain.robots.map((r) => r.name), st.domain.tasks.map((task) => task.name)]) : "");
     // the questions are about S: a new S (a replan, an undo back to a planned D, an adoption) empties the foil
     if (!this.state || names(this.state) !== names(state) || this.state.id !== state.id
         || this.state.solution_id !== state.solution_id) {
@@ -74,10 +76,10 @@ export class Builder {
       } else if (now.includes(robot)) {
         this.pending = { task, robot };
         this.render();
-        this.hint(`Now click the robot that should do ${task} instead of ${robot}.`);
+        this.hint(t("builder.swap_then", { task, robot }));
         this.hooks.changed();
       } else {
-        this.hint(`${robot} does not do ${task}: first click a robot that does.`);
+        this.hint(t("builder.swap_not", { task, robot }));
       }
     } else {
       this.taskPick(task);
@@ -86,7 +88,7 @@ export class Builder {
 
   taskPick(task) {
     if (this.mode !== "order") {
-      this.hint("Choose Order to ask why one task comes before another.");
+      this.hint(t("builder.choose_order"));
       return;
     }
     if (this.pending && this.pending.task && this.pending.task !== task) {
@@ -94,7 +96,7 @@ export class Builder {
     } else {
       this.pending = { task };
       this.render();
-      this.hint(`Now click the task you would have before ${task}.`);
+      this.hint(t("builder.order_then", { task }));
       this.hooks.changed();
     }
   }
@@ -107,7 +109,7 @@ export class Builder {
       return;
     }
     if (this.mode === "swap") {
-      this.hint("Swaps are made in the matrix: a robot doing a task, then the one to do it instead.");
+      this.hint(t("builder.swap_matrix"));
       return;
     }
     const p = this.pending || {};
@@ -116,7 +118,7 @@ export class Builder {
     else {
       this.pending = kind === "robot" ? { robot: name } : { task: name };
       this.render();
-      this.hint(kind === "robot" ? `Now click a task for ${name}.` : `Now click a robot for ${name}.`);
+      this.hint(t(kind === "robot" ? "builder.robot_then" : "builder.task_then", { name }));
       this.hooks.changed();
     }
   }
@@ -133,29 +135,28 @@ export class Builder {
     const solution = this.state.plan.solution;
     const disabled = Boolean(this.blocked);
 
-    const modes = h("div", { class: "modes", role: "radiogroup", "aria-label": "What a click asks" });
-    for (const [value, text] of [["assign", "Put on / take off"], ["swap", "Swap"], ["order", "Order"]]) {
+    const modes = h("div", { class: "modes", role: "radiogroup", "aria-label": t("builder.modes") });
+    for (const [value, text] of [["assign", t("builder.mode_assign")], ["swap", t("builder.mode_swap")], ["order", t("builder.mode_order")]]) {
       const input = h("input", { type: "radio", name: "mode", value, checked: this.mode === value, disabled,
         onchange: () => { this.mode = value; this.pending = null; this.render(); this.hooks.changed(); } });
       modes.append(h("label", {}, input, " ", text));
     }
-    root.append(modes, h("p", { class: "hint", text: this.blocked || HINTS[this.mode] }));
+    root.append(modes, h("p", { class: "hint", text: this.blocked || HINTS[this.mode]() }));
 
     if (solution.feasible) root.append(this.matrix(domain, solution, disabled));
 
     // the foil's questions as chips, in the order they apply; the words are the chip's tooltip
-    const list = h("ol", { class: "draft", "aria-label": "The foil: questions asked together" });
+    const list = h("ol", { class: "draft", "aria-label": t("builder.draft") });
     this.draft.forEach((d, i) => {
       list.append(h("li", { title: d.text }, h("code", { text: d.short }),
-        h("button", { type: "button", class: "remove", "aria-label": `Remove the question: ${d.text}`, title: "Remove",
+        h("button", { type: "button", class: "remove", "aria-label": t("builder.remove", { question: d.text }), title: t("builder.remove_short"),
           onclick: () => { this.draft.splice(i, 1); this.render(); this.hooks.changed(); } }, "×")));
     });
-    if (!this.draft.length) list.append(h("li", { class: "empty", text: "No question yet." }));
+    if (!this.draft.length) list.append(h("li", { class: "empty", text: t("builder.none") }));
     root.append(list);
 
     const input = h("input", { id: "foil-text", type: "text", autocomplete: "off", spellcheck: "false", disabled,
-      placeholder: "e.g. ambulance1 -> D1, D3: dumptruck1 => firetruck2, H1 < H2",
-      "aria-label": "Type a question in the short or the question form" });
+      placeholder: t("builder.typed_example"), "aria-label": t("builder.typed") });
     const error = h("div", { class: "typed-error", role: "alert" });
     const form = h("form", { class: "typed", onsubmit: async (e) => {
       e.preventDefault();
@@ -169,11 +170,11 @@ export class Builder {
       } catch (err) {
         error.textContent = err.message;
       }
-    } }, input, h("button", { type: "submit", disabled, title: "Add the typed question to the foil" }, "Add"));
+    } }, input, h("button", { type: "submit", disabled, title: t("builder.add_title") }, t("builder.add")));
     const ask = h("button", { type: "button", id: "ask", class: "primary", disabled: disabled || !this.draft.length,
-      title: "Ask why S is not this foil (Ctrl+Enter)", onclick: () => this.ask() }, "Ask");
-    const clearAll = h("button", { type: "button", disabled: !this.draft.length, title: "Empty the foil",
-      onclick: () => { this.draft = []; this.pending = null; this.render(); this.hooks.changed(); } }, "Clear");
+      title: t("builder.ask_title"), onclick: () => this.ask() }, t("builder.ask"));
+    const clearAll = h("button", { type: "button", disabled: !this.draft.length, title: t("builder.clear_title"),
+      onclick: () => { this.draft = []; this.pending = null; this.render(); this.hooks.changed(); } }, t("builder.clear"));
     form.append(ask, clearAll);
     root.append(form, error);
   }
@@ -182,7 +183,7 @@ export class Builder {
     const { allocation, orders } = this.preview();
     const colours = this.hooks.colours();
     const table = h("table", { class: "matrix" },
-      h("caption", { class: "sr-only", text: "Foil allocation A′: rows are tasks, columns robots" }));
+      h("caption", { class: "sr-only", text: t("builder.matrix") }));
     const head = h("tr", {}, h("th", { scope: "col", text: "A′" }));
     for (const r of domain.robots) head.append(h("th", { scope: "col", style: `color:${colours[r.name]}`, text: r.name }));
     table.append(h("thead", {}, head));
@@ -199,10 +200,10 @@ export class Builder {
         const state = inS && inFoil ? "kept" : inS ? "removed" : inFoil ? "added" : "none";
         const mark = { kept: "●", removed: "✕", added: "+", none: "·" }[state];
         const pend = this.pending && this.pending.task === task.name && this.pending.robot === r.name;
-        const words = { kept: "does it in S", removed: "taken off in the foil", added: "put on in the foil",
-          none: "does not do it" }[state];
+        const words = { kept: t("builder.cell_kept"), removed: t("builder.cell_removed"), added: t("builder.cell_added"),
+          none: t("builder.cell_none") }[state];
         row.append(h("td", {}, h("button", { type: "button", class: `cell ${state}${pend ? " pending" : ""}`, disabled,
-          "aria-label": `${r.name} on ${task.name}: ${words}`, dataset: { task: task.name, robot: r.name },
+          "aria-label": t("builder.cell", { robot: r.name, task: task.name, state: words }), dataset: { task: task.name, robot: r.name },
           style: state === "kept" ? `color:${colours[r.name]}` : null,
           onclick: () => this.cell(task.name, r.name) }, mark)));
       }
@@ -211,7 +212,8 @@ export class Builder {
     table.append(body);
     const wrap = h("div", { class: "matrix-wrap" }, table);
     if (orders.length) {
-      wrap.append(h("p", { class: "orders", text: "Asked orders: " + orders.map(([a, b]) => `${a} before ${b}`).join(", ") }));
+      const pairs = orders.map(([a, b]) => t("builder.order", { first: a, second: b })).join(", ");
+      wrap.append(h("p", { class: "orders", text: t("builder.orders", { orders: pairs }) }));
     }
     return wrap;
   }

@@ -5,15 +5,18 @@
 
 import { chipMaker, prose } from "./answer.js";
 import { clear, entryName, entryValue, h, shortOf } from "./util.js";
+import { t } from "./words.js";
 
 const SHOWN = 5;
 
 // The range of values over which a single change succeeds, as the text words it.
 function rangeText(entry, range) {
   if (!range || (range.low === null && range.high === 0)) return null; // down to 0 and ending there: the value 0
-  const low = range.low_shown === null ? null : `${range.low_strict ? "more than" : "at least"} ${entryValue(entry, range.low_shown)}`;
-  const high = range.high_shown === null ? null : `${range.high_strict ? "less than" : "at most"} ${entryValue(entry, range.high_shown)}`;
-  return [low, high].filter(Boolean).join(" and ");
+  const low = range.low_shown === null ? null
+    : t(range.low_strict ? "diagnosis.more_than" : "diagnosis.at_least", { value: entryValue(entry, range.low_shown) });
+  const high = range.high_shown === null ? null
+    : t(range.high_strict ? "diagnosis.less_than" : "diagnosis.at_most", { value: entryValue(entry, range.high_shown) });
+  return low && high ? t("diagnosis.between", { low, high }) : low || high;
 }
 
 // The best candidate of each set of entries, in rank order, as the text shows them (the JSON
@@ -29,15 +32,15 @@ function distinct(candidates) {
 }
 
 function effectText(candidate) {
-  if (candidate.chosen) return "the planner would choose your plan";
-  if (candidate.keeps) return "the planner would plan what you asked";
+  if (candidate.chosen) return t("diagnosis.chosen");
+  if (candidate.keeps) return t("diagnosis.keeps");
   const rel = candidate.relative_difference;
-  let out = candidate.system_makespan === null ? "your plan feasible, the system's not" : null;
+  let out = candidate.system_makespan === null ? t("diagnosis.feasible") : null;
   if (out === null && rel !== null && rel !== undefined) {
     const pct = Math.abs(rel * 100);
-    out = pct < 0.5 ? "your plan as long as the system's" : `your plan ${pct.toFixed(0)}% shorter than the system's`;
+    out = pct < 0.5 ? t("diagnosis.as_long") : t("diagnosis.shorter", { percent: pct.toFixed(0) });
   }
-  if (candidate.chosen === false) out = `${out ? `${out}, but ` : ""}the planner would still choose another plan`;
+  if (candidate.chosen === false) out = out ? t("diagnosis.but_other", { effect: out }) : t("diagnosis.other");
   return out;
 }
 
@@ -49,7 +52,7 @@ export function renderDiagnosis(node, doc, hooks) {
   node.hidden = !doc;
   if (!doc) return;
   const asked = doc.asked || (doc.foil || []).map(shortOf);
-  node.append(h("h3", { text: asked.length ? `Diagnosis of ${asked.join("; ")}` : "Diagnosis of an infeasible S" }));
+  node.append(h("h3", { text: asked.length ? t("diagnosis.title", { foil: asked.join("; ") }) : t("diagnosis.title_infeasible") }));
   const revision = doc.revision ?? hooks.revision;
   if (doc.segments && doc.segments.length && hooks.openEntry) {
     node.append(prose(doc.segments, chipMaker(hooks.openEntry), { class: "prose text" }));
@@ -58,7 +61,7 @@ export function renderDiagnosis(node, doc, hooks) {
   }
   const best = doc.best || distinct((doc.candidates || []).filter((c) => c.success));
   if (!best.length) return;
-  const list = h("ol", { class: "candidates", "aria-label": "Values to check" });
+  const list = h("ol", { class: "candidates", "aria-label": t("diagnosis.list") });
   for (const candidate of best.slice(0, SHOWN)) {
     const item = h("li");
     for (const change of candidate.changes) {
@@ -66,13 +69,13 @@ export function renderDiagnosis(node, doc, hooks) {
       const to = entryValue(change.entry, change.new); // exactly what the button sets
       const range = candidate.changes.length === 1 ? rangeText(change.entry, candidate.range) : null;
       item.append(h("span", { class: "change", text: `${name}: ${entryValue(change.entry, change.old)} → ${to}` }),
-        ...(range ? [h("span", { class: "note", text: ` (${range} would do)` })] : []), " ",
+        ...(range ? [h("span", { class: "note", text: ` ${t("diagnosis.range", { range })}` })] : []), " ",
         h("button", {
           type: "button", class: "set", disabled: Boolean(hooks.blocked), title: hooks.blocked || null,
           dataset: { entry: change.entry, value: String(change.new), revision: revision ?? "",
             solution: doc.solution ?? "" },
           onclick: () => hooks.edit(change.entry, change.new),
-        }, `Set ${name} to ${to}`), " ");
+        }, t("diagnosis.set", { name, value: to })), " ");
     }
     const effect = effectText(candidate);
     if (effect) item.append(h("span", { class: "note", text: effect }));

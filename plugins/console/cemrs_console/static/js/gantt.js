@@ -2,6 +2,7 @@
 
 import { clear, minutes, s } from "./util.js";
 import { attachTip } from "./tooltip.js";
+import { t } from "./words.js";
 
 const WIDTH = 600;
 const ROW = 22;
@@ -20,18 +21,18 @@ export function renderGantt(figure, view) {
   const { domain, solution, colours, span, reference, caption } = view;
   const height = domain.robots.length * ROW + AXIS + LEGEND + 6;
   const svg = s("svg", { viewBox: `0 0 ${WIDTH} ${height}`, class: "gantt-svg", role: "group",
-    "aria-label": `${caption}: Tab to its bars, then the arrow keys move between them` });
+    "aria-label": t("gantt.label", { caption }) });
   const total = Math.max(span || 0, solution.makespan || 0, 1);
-  const x = (t) => LABEL + (t / total) * (WIDTH - LABEL - 8);
+  const x = (at) => LABEL + (at / total) * (WIDTH - LABEL - 8);
   const chartBottom = domain.robots.length * ROW + 4;
 
   const tick = step(total / 60) * 60;
-  for (let t = 0; t <= total + 1e-9; t += tick) {
-    svg.append(s("line", { x1: x(t), x2: x(t), y1: 2, y2: chartBottom, class: "tick" }));
-    svg.append(s("text", { x: x(t), y: chartBottom + 13, class: "axis", "text-anchor": "middle",
-      text: `${Math.round(t / 60)}` }));
+  for (let at = 0; at <= total + 1e-9; at += tick) {
+    svg.append(s("line", { x1: x(at), x2: x(at), y1: 2, y2: chartBottom, class: "tick" }));
+    svg.append(s("text", { x: x(at), y: chartBottom + 13, class: "axis", "text-anchor": "middle",
+      text: `${Math.round(at / 60)}` }));
   }
-  svg.append(s("text", { x: LABEL - 6, y: chartBottom + 13, class: "axis", "text-anchor": "end", text: "minutes" }));
+  svg.append(s("text", { x: LABEL - 6, y: chartBottom + 13, class: "axis", "text-anchor": "end", text: t("gantt.minutes") }));
 
   domain.robots.forEach((robot, i) => {
     const top = 4 + i * ROW;
@@ -41,17 +42,22 @@ export function renderGantt(figure, view) {
     svg.append(s("line", { x1: LABEL, x2: WIDTH - 8, y1: top + ROW - 1, y2: top + ROW - 1, class: "row-line" }));
     const plan = solution.robots[robot.name];
     if (!plan) return;
-    const when = (from, to) => `${minutes(from)} to ${minutes(to)} min`;
+    const robotName = robot.name;
     for (const leg of plan.legs) {
       const task = solution.tasks[leg.to_task];
-      bar(svg, x, top, leg.depart, leg.arrive, "travel", colour, `${robot.name}, travel to ${leg.to_task}, ${when(leg.depart, leg.arrive)}`,
-        `${robot.name} travels ${(leg.length / 1000).toFixed(1)} km to ${leg.to_task}: ${minutes(leg.arrive - leg.depart)} min`);
+      const to = leg.to_task;
+      bar(svg, x, top, leg.depart, leg.arrive, "travel", colour,
+        t("gantt.travel", { robot: robotName, task: to, from: minutes(leg.depart), to: minutes(leg.arrive) }),
+        t("gantt.travel_detail", { robot: robotName, task: to, km: (leg.length / 1000).toFixed(1),
+          minutes: minutes(leg.arrive - leg.depart) }));
       if (task.start - leg.arrive > 1e-6) {
-        bar(svg, x, top, leg.arrive, task.start, "waiting", colour, `${robot.name}, waits for ${leg.to_task}, ${when(leg.arrive, task.start)}`,
-          `${robot.name} waits ${minutes(task.start - leg.arrive)} min for ${leg.to_task} to start`);
+        bar(svg, x, top, leg.arrive, task.start, "waiting", colour,
+          t("gantt.wait", { robot: robotName, task: to, from: minutes(leg.arrive), to: minutes(task.start) }),
+          t("gantt.wait_detail", { robot: robotName, task: to, minutes: minutes(task.start - leg.arrive) }));
       }
-      const work = bar(svg, x, top, task.start, task.finish, "work", colour, `${robot.name}, ${leg.to_task}, ${when(task.start, task.finish)}`,
-        `${leg.to_task} by ${solution.allocation[leg.to_task].join(", ")}: duration ${minutes(task.duration)} min`);
+      const work = bar(svg, x, top, task.start, task.finish, "work", colour,
+        t("gantt.work", { robot: robotName, task: to, from: minutes(task.start), to: minutes(task.finish) }),
+        t("gantt.work_detail", { task: to, team: solution.allocation[to].join(", "), minutes: minutes(task.duration) }));
       if (x(task.finish) - x(task.start) > 22) {
         svg.append(s("text", { x: (x(task.start) + x(task.finish)) / 2, y: top + ROW / 2 + 4, class: "bar-label",
           "text-anchor": "middle", text: leg.to_task, "pointer-events": "none", "aria-hidden": "true" }));
@@ -114,7 +120,7 @@ function rove(svg) {
 }
 
 function legend(svg, y, withReference) {
-  const items = [["travel", "travel"], ["work", "work"], ["waiting", "waiting"]];
+  const items = [["travel", t("gantt.key_travel")], ["work", t("gantt.key_work")], ["waiting", t("gantt.key_waiting")]];
   let left = LABEL;
   for (const [kind, text] of items) {
     svg.append(s("rect", { x: left, y: y + 2, width: 16, height: 10, class: `bar ${kind}`, fill: "#5d6d7e",
@@ -123,10 +129,10 @@ function legend(svg, y, withReference) {
     left += 80;
   }
   svg.append(s("line", { x1: left, x2: left, y1: y, y2: y + 14, class: "makespan" }));
-  svg.append(s("text", { x: left + 6, y: y + 11, class: "axis", text: "makespan" }));
+  svg.append(s("text", { x: left + 6, y: y + 11, class: "axis", text: t("gantt.key_makespan") }));
   if (withReference) {
     left += 90;
     svg.append(s("line", { x1: left, x2: left, y1: y, y2: y + 14, class: "makespan reference" }));
-    svg.append(s("text", { x: left + 6, y: y + 11, class: "axis", text: "makespan of S" }));
+    svg.append(s("text", { x: left + 6, y: y + 11, class: "axis", text: t("gantt.key_reference") }));
   }
 }

@@ -9,6 +9,7 @@ import { placeLabels } from "./labels.js";
 import { compareLegs, offsetPath } from "./routes.js";
 import { attachTip } from "./tooltip.js";
 import { clear, h, robotTip, s, taskTip } from "./util.js";
+import { t } from "./words.js";
 
 const PX = {
   pad: 7, // room around the bounds for the markers on the border
@@ -91,7 +92,7 @@ export function renderMap(figure, view) {
   for (const d of drops) {
     const [x, y] = [X(d.at), Y(d.at)];
     markers.push(box(x, y, PX.drop + 1));
-    label(d.id, { x, y, r: PX.drop + 1 }, `${d.tasks.join(", ")} drop-off`, PX.small);
+    label(d.id, { x, y, r: PX.drop + 1 }, t("map.drop", { tasks: d.tasks.join(", ") }), PX.small);
   }
   for (const task of domain.tasks) {
     const [x, y] = [X(task.origin), Y(task.origin)];
@@ -127,11 +128,11 @@ export function renderMap(figure, view) {
     const g = s("g", { class: "drop-off", dataset: { tasks: d.tasks.join(" ") } });
     g.append(s("rect", { x: x - PX.drop, y: y - PX.drop, width: 2 * PX.drop, height: 2 * PX.drop, class: "destination" }),
       ...text(byId[d.id], "drop-label"));
-    attachTip(g, `Drop-off of ${d.tasks.join(", ")}: where ${d.tasks.length > 1 ? "their loads go" : "its load goes"}`);
+    attachTip(g, t(d.tasks.length > 1 ? "map.drop_tip_many" : "map.drop_tip", { tasks: d.tasks.join(", ") }));
     svg.append(g);
   }
   for (const task of domain.tasks) {
-    const g = s("g", { class: "task", tabindex: 0, role: "button", "aria-label": `task ${task.name}`,
+    const g = s("g", { class: "task", tabindex: 0, role: "button", "aria-label": t("map.task", { name: task.name }),
       dataset: { task: task.name } });
     g.append(s("circle", { cx: X(task.origin), cy: Y(task.origin), r: PX.origin, class: "origin" }),
       ...text(byId[`t:${task.name}`], "task-label"));
@@ -143,7 +144,7 @@ export function renderMap(figure, view) {
   for (const robot of domain.robots) {
     const [cx, cy] = starts[robot.name];
     const r = PX.robot;
-    const g = s("g", { class: "robot", tabindex: 0, role: "button", "aria-label": `robot ${robot.name}`,
+    const g = s("g", { class: "robot", tabindex: 0, role: "button", "aria-label": t("map.robot", { name: robot.name }),
       dataset: { robot: robot.name } });
     g.append(s("polygon", { points: `${cx},${cy - r} ${cx + r * 0.95},${cy + r * 0.75} ${cx - r * 0.95},${cy + r * 0.75}`,
       fill: colours[robot.name], class: "start" }), ...text(byId[`r:${robot.name}`], "robot-label", colours[robot.name]));
@@ -154,7 +155,7 @@ export function renderMap(figure, view) {
   }
 
   if (solution && !solution.feasible) {
-    svg.append(s("text", { x: bx + 8, y: by + 22, "font-size": 16, class: "infeasible", text: "infeasible" }));
+    svg.append(s("text", { x: bx + 8, y: by + 22, "font-size": 16, class: "infeasible", text: t("map.infeasible") }));
   }
   clear(figure).append(svg, legend());
   highlight();
@@ -242,14 +243,14 @@ const ICONS = {
 
 // The same on both maps (they share every symbol), so that either explains the other.
 function legend() {
-  const items = [["origin", "task"], ["drop", "drop-off"], ["start", "robot start"], ["route", "route (robot's colour)"],
-    ["motion", "load carried"], ["obstacle", "obstacle"]];
-  const foil = [["new", "leg new in S′"], ["same", "leg as in S"], ["ghost", "leg of S that S′ drops"]];
+  const items = [["origin", t("map.key_task")], ["drop", t("map.key_drop")], ["start", t("map.key_start")],
+    ["route", t("map.key_route")], ["motion", t("map.key_motion")], ["obstacle", t("map.key_obstacle")]];
+  const foil = [["new", t("map.key_new")], ["same", t("map.key_same")], ["ghost", t("map.key_ghost")]];
   const list = (entries) => h("ul", {}, ...entries.map(([icon, text]) => h("li", {},
     s("svg", { width: 18, height: 14, viewBox: "0 0 18 14", "aria-hidden": "true" }, ICONS[icon]()), text)));
   return h("figcaption", { class: "map-legend" }, list(items),
-    h("div", { class: "foil-key" }, h("span", { text: "On S′:" }), list(foil)),
-    h("p", { class: "hint", text: "Point at a robot, its route or its row: its route stands out." }));
+    h("div", { class: "foil-key" }, h("span", { text: t("map.on_foil") }), list(foil)),
+    h("p", { class: "hint", text: t("map.hint") }));
 }
 
 // --- one robot's route picked out -------------------------------------------------------

@@ -5,6 +5,7 @@
 // work it reports ends. #message, a live region, says the same to a screen reader.
 
 import { h } from "./util.js";
+import { t } from "./words.js";
 
 const TOAST_MS = { info: 5000, ok: 5000, error: 12000, progress: null };
 let toast = null; // the message on screen: {text, kind, where}
@@ -43,15 +44,15 @@ export const near = {
 export function placeToast() {
   const had = document.querySelector(".toast");
   for (const old of document.querySelectorAll(".toast-row, .toast")) old.remove();
-  const t = toast;
-  if (!t) {
+  const now = toast;
+  if (!now) {
     if (had) placed();
     return;
   }
-  const anchor = (t.where && t.where()) || near.system();
+  const anchor = (now.where && now.where()) || near.system();
   if (!anchor) return;
-  const node = h("div", { class: `toast ${t.kind}` }, h("span", { text: t.text }),
-    t.kind === "error" ? h("button", { type: "button", class: "dismiss", "aria-label": "Dismiss this message",
+  const node = h("div", { class: `toast ${now.kind}` }, h("span", { text: now.text }),
+    now.kind === "error" ? h("button", { type: "button", class: "dismiss", "aria-label": t("msg.dismiss"),
       onclick: () => message("") }, "×") : null);
   const row = anchor.closest("tr");
   if (anchor.classList.contains("slot")) {

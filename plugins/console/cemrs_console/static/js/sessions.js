@@ -1,6 +1,7 @@
 // Sessions: which one this tab shows (the URL's #s=ID), the list of all, and the New dialog.
 
 import { api, clear, h } from "./util.js";
+import { t } from "./words.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -14,8 +15,10 @@ export async function listSessions(current) {
   const select = clear($("session-select"));
   for (const s of sessions) {
     const name = s.scenario.split("/").pop();
-    const text = `${s.label || "session"} · ${name} · ${new Date(s.created * 1000).toLocaleString()}` +
-      `${s.study ? " · study" : ""}${s.finished ? " · finished" : ""}`;
+    const parts = [s.label || t("sessions.unnamed"), name, new Date(s.created * 1000).toLocaleString()];
+    if (s.study) parts.push(t("sessions.study"));
+    if (s.finished) parts.push(t("sessions.finished"));
+    const text = parts.join(" · ");
     select.append(h("option", { value: s.id, selected: s.id === current, text }));
   }
 }
@@ -25,7 +28,7 @@ export async function newSessionDialog(state) {
   const { scenarios, served } = await api("GET", "/api/scenarios");
   const select = clear($("new-scenario"));
   for (const sc of scenarios) {
-    const text = `${sc.name}${sc.title && sc.title !== sc.name ? ` — ${sc.title}` : ""}${sc.study ? " (study)" : ""}`;
+    const text = `${sc.name}${sc.title && sc.title !== sc.name ? ` — ${sc.title}` : ""}${sc.study ? ` ${t("sessions.scenario_study")}` : ""}`;
     select.append(h("option", { value: sc.ref, selected: sc.ref === (state?.scenario ?? served), text }));
   }
   if (state) {

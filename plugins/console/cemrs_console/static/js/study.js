@@ -2,6 +2,7 @@
 // explanation (IDP) and when the participant ends the scenario (IDA).
 
 import { clear, h } from "./util.js";
+import { t } from "./words.js";
 
 // Draws the gate when one is due and says whether it is shown (the sandbox then hides).
 export function showGate(node, state, finishing, hooks) {
@@ -13,24 +14,22 @@ export function showGate(node, state, finishing, hooks) {
     return false;
   }
   if (study.finished) {
-    node.append(h("h3", { text: "This scenario is finished." }),
-      h("p", { text: "Your answers, questions and corrections are recorded. Thank you." }),
-      h("p", { text: "The researcher starts the next scenario with New…." }));
+    node.append(h("h3", { text: t("study.finished") }),
+      h("p", { text: t("study.recorded") }),
+      h("p", { text: t("study.next") }));
   } else if (study.assessed === null) {
-    node.append(h("h3", { text: "Does this plan look correct?" }),
-      h("p", { text: "Look at the system's plan S on the left: the map, the Gantt chart and the tasks with what each " +
-        "requires. Answer before asking any question." }),
+    node.append(h("h3", { text: t("study.assess") }),
+      h("p", { text: t("study.assess_how") }),
       h("div", { class: "actions" },
-        h("button", { type: "button", class: "primary", id: "assess-yes", onclick: () => hooks.assess(true) }, "Yes, it looks correct"),
-        h("button", { type: "button", id: "assess-no", onclick: () => hooks.assess(false) }, "No, something looks wrong")));
+        h("button", { type: "button", class: "primary", id: "assess-yes", onclick: () => hooks.assess(true) }, t("study.yes")),
+        h("button", { type: "button", id: "assess-no", onclick: () => hooks.assess(false) }, t("study.no"))));
   } else if (finishing) {
-    node.append(h("h3", { text: "Does this plan look correct now?" }),
-      h("p", { text: "Say whether you believe the problem description is now right, or that errors remain that you " +
-        "could not fix. The scenario then ends." }),
+    node.append(h("h3", { text: t("study.finish") }),
+      h("p", { text: t("study.finish_how") }),
       h("div", { class: "actions" },
-        h("button", { type: "button", class: "primary", id: "finish-yes", onclick: () => hooks.finish(true) }, "Yes, it looks correct now"),
-        h("button", { type: "button", id: "finish-no", onclick: () => hooks.finish(false) }, "No, errors remain"),
-        h("button", { type: "button", onclick: hooks.back }, "Back to the sandbox")));
+        h("button", { type: "button", class: "primary", id: "finish-yes", onclick: () => hooks.finish(true) }, t("study.finish_yes")),
+        h("button", { type: "button", id: "finish-no", onclick: () => hooks.finish(false) }, t("study.finish_no")),
+        h("button", { type: "button", onclick: hooks.back }, t("study.back"))));
   } else {
     node.hidden = true;
     return false;

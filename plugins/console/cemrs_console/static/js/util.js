@@ -1,5 +1,7 @@
 // Small helpers shared by every view: elements, SVG, colours, numbers, the API.
 
+import { t } from "./words.js";
+
 const SVG = "http://www.w3.org/2000/svg";
 
 // One colour per robot, in D's robot order, the same on the map, the Gantt chart and the matrix;
@@ -78,7 +80,7 @@ export async function api(method, path, body) {
   try {
     response = await fetch(path, init);
   } catch (err) {
-    throw new ApiError(0, "the console server does not answer; is cemrs serve still running?", {});
+    throw new ApiError(0, t("msg.no_server"), {});
   }
   const data = await response.json().catch(() => ({ detail: response.statusText }));
   if (!response.ok) {
@@ -91,10 +93,10 @@ export async function api(method, path, body) {
 // --- questions ------------------------------------------------------------------------
 // The short syntax parse_foil reads, and the question in words, for a question built by clicking.
 export function questionText(q) {
-  if (q.kind === "why_not") return `Why is ${q.robot} not assigned to ${q.task}?`;
-  if (q.kind === "why") return `Why is ${q.robot} assigned to ${q.task}?`;
-  if (q.kind === "instead") return `Why does ${q.by} not do ${q.task} instead of ${q.replaced}?`;
-  return `Why is ${q.second} before ${q.first}?`;
+  if (q.kind === "why_not") return t("question.why_not", q);
+  if (q.kind === "why") return t("question.why", q);
+  if (q.kind === "instead") return t("question.instead", q);
+  return t("question.order", q);
 }
 
 export function shortOf(q) {
@@ -124,15 +126,15 @@ export function applyFoil(allocation, questions) {
 // An entry path as a person names it: "ambulance speed", "ambulance arm", "D1 capacity requirement".
 export function entryName(entry) {
   const p = entry.split(".");
-  if (p[0] === "robot_types" && p[2] === "speed") return `${p[1]} speed`;
-  if (p[0] === "robot_types" && p[2] === "traits") return `${p[1]} ${p[3]}`;
-  if (p[0] === "tasks" && p[2] === "requires") return `${p[1]} ${p[3]} requirement`;
+  if (p[0] === "robot_types" && p[2] === "speed") return t("entry.speed", { type: p[1] });
+  if (p[0] === "robot_types" && p[2] === "traits") return t("entry.trait", { type: p[1], trait: p[3] });
+  if (p[0] === "tasks" && p[2] === "requires") return t("entry.requirement", { task: p[1], trait: p[3] });
   return entry;
 }
 
 // A value of D with its unit: a speed in m/s, trait amounts and requirements as plain numbers.
 export function entryValue(entry, value) {
-  return entry.endsWith(".speed") ? `${num(value)} m/s` : num(value);
+  return entry.endsWith(".speed") ? t("unit.speed", { value: num(value) }) : num(value);
 }
 
 // Which tab of D holds an entry's editor.
@@ -141,13 +143,13 @@ export function entryTab(entry) {
 }
 
 export function kmh(speed) {
-  return `${num(Number((speed * 3.6).toFixed(1)))} km/h`;
+  return t("unit.kmh", { value: num(Number((speed * 3.6).toFixed(1))) });
 }
 
 // A trait vector as the tables read it: every trait by name with its amount (zeros left out).
 export function traitList(domain, values) {
   const parts = domain.traits.map((u, i) => [u, values[i]]).filter(([, v]) => v !== 0).map(([u, v]) => `${u} ${num(v)}`);
-  return parts.length ? parts.join(", ") : "none";
+  return parts.length ? parts.join(", ") : t("traits.none");
 }
 
 // --- focus that survives a redraw -------------------------------------------------------
@@ -189,27 +191,27 @@ function usable(node) {
 export function robotTip(domain, name) {
   const robot = domain.robots.find((r) => r.name === name);
   const type = domain.robot_types[robot.type];
-  return `${name}: ${robot.type}${type.aerial ? " (aerial)" : ""}\nspeed ${num(type.speed)} m/s (${kmh(type.speed)})\n` +
-    `traits: ${traitList(domain, type.traits)}`;
+  return [t(type.aerial ? "tip.robot_aerial" : "tip.robot", { name, type: robot.type }),
+    t("tip.speed", { speed: entryValue(".speed", type.speed), kmh: kmh(type.speed) }),
+    t("tip.traits", { traits: traitList(domain, type.traits) })].join("\n");
 }
 
 export function taskTip(domain, name, solution) {
   const task = domain.tasks.find((t) => t.name === name);
   const plan = solution && solution.feasible ? solution.tasks[name] : null;
-  let text = `${name}: ${task.kind.replaceAll("_", " ")}\nrequires: ${traitList(domain, task.requires)}`;
+  const lines = [t("tip.task", { name, kind: task.kind.replaceAll("_", " ") }),
+    t("tip.requires", { traits: traitList(domain, task.requires) })];
   if (plan) {
-    const team = solution.allocation[name].join(", ") || "nobody";
-    text += `\nin S: coalition ${team}; start ${minutes(plan.start)} min, finish ${minutes(plan.finish)} min, ` +
-      `duration ${minutes(plan.duration)} min`;
+    lines.push(t("tip.in_s", { team: solution.allocation[name].join(", ") || t("tip.nobody"), start: minutes(plan.start),
+      finish: minutes(plan.finish), duration: minutes(plan.duration) }));
   }
   // what the duration is made of, in the words of the map's legend (no coordinates)
-  const work = `${minutes(task.duration)} min of work at the site`;
+  const work = t("tip.work", { minutes: minutes(task.duration) });
   if (task.destination) {
     const km = plan ? plan.length / 1000 : Math.hypot(task.destination[0] - task.origin[0], task.destination[1] - task.origin[1]) / 1000;
-    text += plan ? `\nof the duration, ${work}; the rest carrying its load ${km.toFixed(1)} km to its drop-off`
-      : `\n${work}, then its load carried ${km.toFixed(1)} km to its drop-off`;
+    lines.push(t(plan ? "tip.carry_planned" : "tip.carry", { work, km: km.toFixed(1) }));
   } else if (!plan) {
-    text += `\n${work}`;
+    lines.push(work);
   }
-  return text;
+  return lines.join("\n");
 }
