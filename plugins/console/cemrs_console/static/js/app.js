@@ -5,8 +5,11 @@ import { renderAnswer, renderHistory } from "./answer.js";
 import { Builder } from "./builder.js";
 import { renderDiagnosis } from "./diagnosis.js";
 import { renderGantt } from "./gantt.js";
+import { answerBasis, askBlocked, diagnosisShown, editBlocked, outdated } from "./holds.js";
+import { bindKeys } from "./keys.js";
 import { renderMap } from "./map.js";
 import { currentToast, message, near, onPlaced, placeToast } from "./messages.js";
+import { alignRows } from "./rows.js";
 import { fill, hashSession, listSessions, newSessionDialog } from "./sessions.js";
 import { showGate } from "./study.js";
 import { bindTabs, renderEdits, renderTasks, renderTypes, selectTab } from "./tables.js";
@@ -55,55 +58,6 @@ async function post(tail, body, okText, where = near.system, reword = undefined)
     if (okText) message(typeof okText === "function" ? okText(state) : okText, "ok", where);
   }
   return state;
-}
-
-// --- which answers and diagnoses still hold -----------------------------------------------
-// Each is bound to the revision of D and the plan S it was computed on; once either changed,
-// it is out of date: marked so, its S' not drawn, its Set and adopt buttons off.
-function outdated(basis, n = null) {
-  const st = app.state;
-  if (!basis) return null;
-  if (basis.revision !== st.revision) {
-    return t("outdated.revision", { then: basis.revision, now: st.revision });
-  }
-  if (basis.solution && basis.solution !== st.solution_id) {
-    return n !== null && st.adopted === n ? t("outdated.adopted") : t("outdated.solution");
-  }
-  return null;
-}
-
-function answerBasis() {
-  if (!app.answer) return null;
-  const item = app.state.history.find((x) => x.n === app.answerN);
-  return item ? { revision: item.revision, solution: item.solution } : app.answerBasis;
-}
-
-function diagnosisShown() {
-  const st = app.state;
-  if (app.diagnosis) {
-    const basis = { ...app.diagnosisBasis };
-    if (app.diagnosis.revision !== undefined) basis.revision = app.diagnosis.revision;
-    return { doc: app.diagnosis, basis };
-  }
-  const last = st.diagnose.last;
-  return last ? { doc: last, basis: { revision: last.revision, solution: last.solution } } : { doc: null, basis: null };
-}
-
-// --- what can be done now -------------------------------------------------------------
-function editBlocked() {
-  const st = app.state;
-  if (st.study && st.study.finished) return t("blocked.finished");
-  if (st.study && st.study.assessed === null) return t("blocked.assess");
-  return null;
-}
-
-function askBlocked() {
-  const st = app.state;
-  const blocked = editBlocked();
-  if (blocked) return blocked;
-  if (st.stale) return t("blocked.stale");
-  if (!st.plan.solution.feasible) return t("blocked.infeasible");
-  return null;
 }
 
 const colours = () => robotColours(app.state.domain);
@@ -155,22 +109,6 @@ function render(state) {
   placeToast();
 }
 
-// S and S' side by side: the row of the map and its side column is as tall in both panels,
-// so that the two Gantt charts start on the same line too.
-// Panels one above the other (a narrow window) have no rows to share. A part of a row that
-// changes size on its own (a map drawn to a new width, a message come or gone) aligns them again.
-const rowParts = typeof ResizeObserver === "function" ? new ResizeObserver(() => requestAnimationFrame(alignRows)) : null;
-
-function alignRows() {
-  const rows = [...document.querySelectorAll(".panel .top")].filter((r) => r.offsetParent !== null);
-  for (const r of rows) r.style.minHeight = "";
-  if (rowParts) for (const part of document.querySelectorAll(".top > *, #builder > *")) rowParts.observe(part);
-  const [left, right] = [$("system").getBoundingClientRect(), $("sandbox").getBoundingClientRect()];
-  if (rows.length < 2 || right.left < left.right) return;
-  const tallest = Math.max(...rows.map((r) => r.getBoundingClientRect().height));
-  for (const r of rows) r.style.minHeight = `${tallest}px`;
-}
-
 function renderHeader(st) {
   const c = st.choices;
   for (const key of ["planner", "explainer", "templates"]) {
@@ -179,7 +117,7 @@ function renderHeader(st) {
   }
   $("choice-threshold").value = c.threshold;
   $("choice-threshold").disabled = Boolean(st.study);
-  const blocked = Boolean(editBlocked());
+  const blocked = Boolean(editBlocked(app));
   $("undo").disabled = blocked || !st.edits.done.length;
   $("redo").disabled = blocked || !st.edits.undone.length;
   $("replan").disabled = blocked || !st.stale;
@@ -201,7 +139,7 @@ function span() {
 
 // The entries the answer on screen reveals, while it holds: their cells are marked in the tables.
 function revealed() {
-  if (!app.answer || outdated(answerBasis(), app.answerN)) return new Set();
+  if (!app.answer || outdated(app, answerBasis(app), app.answerN)) return new Set();
   return new Set((app.answer.revealed || []).map((r) => r.entry));
 }
 
@@ -245,7 +183,7 @@ function renderSystem(st) {
     current[e.entry] = e.after;
   }
   const changed = (entry) => entry in current && current[entry] !== original[entry];
-  const hooks = { colours, blocked: editBlocked, edit, undo, redo, replan, closeEditors, changed, revealed: revealed() };
+  const hooks = { colours, blocked: () => editBlocked(app), edit, undo, redo, replan, closeEditors, changed, revealed: revealed() };
   renderTasks($("pane-tasks"), st, hooks);
   renderTypes($("pane-types"), st, hooks);
   renderEdits($("pane-edits"), st, hooks);
@@ -268,18 +206,18 @@ function renderSandbox(st) {
     back: () => { app.finishing = false; render(app.state); },
   });
   $("sandbox-body").hidden = gate;
-  app.builder.setState(st, askBlocked());
-  const reason = outdated(answerBasis(), app.answerN);
-  renderAnswer({ state: st, answer: app.answer, answerN: app.answerN, basis: answerBasis(), outdated: reason,
+  app.builder.setState(st, askBlocked(app));
+  const reason = outdated(app, answerBasis(app), app.answerN);
+  renderAnswer({ state: st, answer: app.answer, answerN: app.answerN, basis: answerBasis(app), outdated: reason,
     colours: colours(), span: span(), onPick: (kind, name) => app.builder.mapPick(kind, name),
-    selected: app.builder.selected, openEntry, adopt, blocked: editBlocked() });
+    selected: app.builder.selected, openEntry, adopt, blocked: editBlocked(app) });
   renderHistory(st, app.answerN, showAnswer);
-  const { doc, basis } = diagnosisShown();
-  const late = doc ? outdated(basis) : null;
+  const { doc, basis } = diagnosisShown(app);
+  const late = doc ? outdated(app, basis) : null;
   const node = $("diagnosis");
   // diagnosis.js: ``blocked`` (a reason, or null) turns its Set buttons off; ``outdated`` says why it no
   // longer holds; ``openEntry`` makes a chip of its segments open a value's editor, as the answer's do
-  renderDiagnosis(node, doc, { edit, blocked: editBlocked() || (late ? t("diagnosis.set_off", { why: late }) : null), outdated: late,
+  renderDiagnosis(node, doc, { edit, blocked: editBlocked(app) || (late ? t("diagnosis.set_off", { why: late }) : null), outdated: late,
     revision: st.revision, openEntry: late ? null : openEntry });
   if (late && !node.querySelector(".outdated")) {
     node.prepend(h("p", { class: "outdated" }, h("span", { class: "badge warn", text: t("outdated.badge") }),
@@ -293,7 +231,7 @@ async function showAnswer(n) {
   app.answer = doc;
   app.answerN = n;
   render(app.state);
-  const late = outdated(answerBasis(), n);
+  const late = outdated(app, answerBasis(app), n);
   if (late) message(t("msg.read_only", { why: late }), "info", near.answer);
 }
 
@@ -304,7 +242,7 @@ function openEntry(entry) {
   if (!button) return;
   button.scrollIntoView({ block: "center" });
   if (button.disabled) {
-    message(t("msg.not_editable", { name: entryName(entry), why: editBlocked() || t("msg.busy") }), "info", near.entry(entry));
+    message(t("msg.not_editable", { name: entryName(entry), why: editBlocked(app) || t("msg.busy") }), "info", near.entry(entry));
     return;
   }
   button.click();
@@ -458,7 +396,7 @@ async function boot() {
   });
   onPlaced(alignRows);
   bindTabs(placeToast); // a message about a value shows again with its tab
-  bindKeys();
+  bindKeys({ ask: () => app.builder.ask(), save: () => save(false), undo, redo });
   window.addEventListener("resize", alignRows);
   window.addEventListener("hashchange", () => { const sid = hashSession(); if (sid && sid !== app.state?.id) open(sid); });
   // another tab may have changed the session meanwhile
@@ -474,20 +412,6 @@ async function refreshIfChanged() {
     const state = await api("GET", path());
     if (state.version !== app.state.version) render(state);
   } catch (err) { /* the next action reports it */ }
-}
-
-function bindKeys() {
-  document.addEventListener("keydown", (e) => {
-    const typing = e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
-    const mod = e.ctrlKey || e.metaKey;
-    if (mod && e.key === "Enter") { e.preventDefault(); app.builder.ask(); }
-    else if (mod && e.key.toLowerCase() === "s") { e.preventDefault(); if (!$("save").hidden) save(false); }
-    else if (mod && !typing && e.key.toLowerCase() === "z" && !e.shiftKey) { e.preventDefault(); if (!$("undo").disabled) undo(); }
-    else if (mod && !typing && (e.key.toLowerCase() === "y" || (e.key.toLowerCase() === "z" && e.shiftKey))) {
-      e.preventDefault();
-      if (!$("redo").disabled) redo();
-    }
-  });
 }
 
 boot().catch((err) => message(err.message, "error"));
