@@ -14,6 +14,7 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+import pytest
 from conftest import CRANE
 
 from cemrs_console.app import create_app
@@ -108,3 +109,17 @@ def chromium() -> Iterator[Any]:
             yield b
         finally:
             b.close()
+
+
+# Module fixtures of the browser tests: a module imports them by these names (pytest knows them
+# as ``live`` and ``browser``), so each test file has its server and browser, shared by its tests.
+@pytest.fixture(scope="module", name="live")
+def fixture_live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
+    with live_server(tmp_path_factory.mktemp("console")) as server:
+        yield server
+
+
+@pytest.fixture(scope="module", name="browser")
+def fixture_browser() -> Iterator[Any]:
+    with chromium() as b:
+        yield b

@@ -12,23 +12,13 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-from console_support import Live, chromium, live_server
+from console_support import Live, fixture_browser, fixture_live
 from screens import VIEWPORT, ConsolePage, new_session
+
+FIXTURES = (fixture_browser, fixture_live)  # imported for pytest, which knows them as browser and live
 
 SPEED = "robot_types.ambulance.speed"
 FOIL = [("D1", "dumptruck1"), ("D1", "ambulance1"), ("D1", "firetruck1")]
-
-
-@pytest.fixture(scope="module", name="live")
-def fixture_live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
-    with live_server(tmp_path_factory.mktemp("a11y")) as server:
-        yield server
-
-
-@pytest.fixture(scope="module", name="browser")
-def fixture_browser() -> Iterator[Any]:
-    with chromium() as b:
-        yield b
 
 
 @pytest.fixture

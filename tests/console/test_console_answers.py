@@ -12,20 +12,16 @@ from typing import Any
 
 import pytest
 from conftest import BETTER, WEAK
-from console_support import Live, chromium, config, crane_scenario, live_server, plugins
+from console_support import Live, config, crane_scenario, fixture_browser, fixture_live, plugins
 from screens import VIEWPORT, ConsolePage, new_session
 
 from cemrs_console.app import create_app
 from cemrs_console.server import Background
 from cemrs_core.plugin import load_scenario, save_scenario
 
+FIXTURES = (fixture_browser, fixture_live)  # imported for pytest, which knows them as browser and live
+
 SPEED = "robot_types.ambulance.speed"
-
-
-@pytest.fixture(scope="module", name="live")
-def fixture_live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
-    with live_server(tmp_path_factory.mktemp("answers")) as server:
-        yield server
 
 
 @pytest.fixture(scope="module", name="weak")
@@ -36,12 +32,6 @@ def fixture_weak(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
     app = create_app(dataclasses.replace(config(folder), planner_options=WEAK), plugins())
     with Background(app) as server:
         yield Live(server.url, folder)
-
-
-@pytest.fixture(scope="module", name="browser")
-def fixture_browser() -> Iterator[Any]:
-    with chromium() as b:
-        yield b
 
 
 def tab(browser: Any, live: Live, scenario: str) -> ConsolePage:

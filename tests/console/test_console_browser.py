@@ -9,24 +9,14 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-from console_support import Live, chromium, corrupt, live_server
+from console_support import Live, corrupt, fixture_browser, fixture_live
 from screens import VIEWPORT, ConsolePage, new_session, not_blank
 
 from cemrs_core.plugin import load_scenario, save_scenario
 
+FIXTURES = (fixture_browser, fixture_live)  # imported for pytest, which knows them as browser and live
+
 SPEED = "robot_types.ambulance.speed"
-
-
-@pytest.fixture(scope="module", name="live")
-def fixture_live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
-    with live_server(tmp_path_factory.mktemp("console")) as server:
-        yield server
-
-
-@pytest.fixture(scope="module", name="browser")
-def fixture_browser() -> Iterator[Any]:
-    with chromium() as b:
-        yield b
 
 
 @pytest.fixture
