@@ -28,7 +28,8 @@ demo: $(STAMP)
 	@echo "== The same question to the CMAoE baseline"
 	$(BIN)/cemrs --explainer cmaoe explain $(SCENARIO) --foil "dumptruck1 -> D1" --foil "ambulance1 -> D1" --foil "firetruck1 -/-> D1"
 
-test: $(STAMP)
+# lint first: CI runs make test alone, so ruff, mypy and the import contracts run there too
+test: $(STAMP) lint
 	@# the console's browser tests drive Debian's chromium (Playwright downloads no browser)
 	@test -x /usr/bin/chromium || { apt-get update -qq && apt-get install -y -qq chromium; }
 	@# one worker per CPU, a test file per worker at a time (a file's tests share its fixtures)
