@@ -87,6 +87,7 @@ if TYPE_CHECKING:
         WhyNot,
         apply_foils,
         parse_foil,
+        short_form,
     )
     from cemrs_core.gridmap import OccupancyGrid, load_grid
     from cemrs_core.harness import RunResult, changes_plan, run_operator
@@ -206,6 +207,7 @@ _WHERE: dict[str, str] = {
     "WhyNot": "cemrs_core.foil",
     "apply_foils": "cemrs_core.foil",
     "parse_foil": "cemrs_core.foil",
+    "short_form": "cemrs_core.foil",
     "OccupancyGrid": "cemrs_core.gridmap",
     "load_grid": "cemrs_core.gridmap",
     "RunResult": "cemrs_core.harness",
@@ -303,7 +305,7 @@ __all__ = [
     "global_options", "guard",
     "deferred_module", "hookimpl", "lazy_getattr", "load_grid", "load_scenario", "load_with_truth", "merge_causes",
     "parse_entry",
-    "parse_foil", "parse_scenario", "parse_truth", "plan_json", "precedence_causes", "provided",
+    "parse_foil", "short_form", "parse_scenario", "parse_truth", "plan_json", "precedence_causes", "provided",
     "relative_change", "reveal", "revealed_by_causes", "run_operator", "save_scenario",
     "scenario_yaml", "schedule_allocation", "score", "shortfall", "task_entries", "task_order",
     "type_entries", "value_of", "with_value",

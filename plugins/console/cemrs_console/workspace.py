@@ -22,36 +22,21 @@ from cemrs_core.plugin import (
     Domain,
     Explanation,
     FoilError,
-    Instead,
-    Order,
     Question,
     RepairMade,
     Solution,
     Truth,
-    Why,
-    WhyNot,
     diagnosis_json,
     explain_json,
     parse_entry,
     parse_foil,
     plan_json,
+    short_form,
     value_of,
     with_value,
 )
 
 ASSESS_FIRST = "answer 'Does this plan look correct?' first"
-
-
-def short(q: Question) -> str:
-    """A question in the short syntax ``parse_foil`` reads back to the same question."""
-    if isinstance(q, WhyNot):
-        return f"{q.robot} -> {q.task}"
-    if isinstance(q, Why):
-        return f"{q.robot} -/-> {q.task}"
-    if isinstance(q, Instead):
-        return f"{q.task}: {q.replaced} => {q.by}"
-    assert isinstance(q, Order)
-    return f"{q.second} < {q.first}"  # "a < b": why is a before b, asking for b first
 
 
 class Workspace:
@@ -209,7 +194,7 @@ class Workspace:
             questions = [self.parse(t) for t in texts]
             if self.stale or self.system is None:
                 raise Conflict("D or the planner changed since S was planned; replan before asking")
-            record: dict[str, Any] = {"foil": [short(q) for q in questions],
+            record: dict[str, Any] = {"foil": [short_form(q) for q in questions],
                                       "questions": [q.model_dump(mode="json") for q in questions]}
             try:
                 e = self.engines.explain(self.choices, self.domain, self.system, questions)
@@ -383,7 +368,7 @@ class Workspace:
             questions = [self.parse(t) for t in texts]
             if self.stale or self.system is None:
                 raise Conflict("D or the planner changed since S was planned; replan before a diagnosis")
-            asked = [short(q) for q in questions]
+            asked = [short_form(q) for q in questions]
             earlier: list[list[str]] = []
             for item in self.history:  # each foil once, the one diagnosed left out
                 foil = list(item.get("foil") or [])

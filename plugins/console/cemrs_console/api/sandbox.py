@@ -9,7 +9,7 @@ from fastapi import APIRouter, Path, Request, Response
 from cemrs_console.api.common import console, json_of, json_text
 from cemrs_console.api.models import ERRORS, AdoptIn, DiagnoseIn, FoilIn, ParsedOut, ParseIn, SessionState, json_doc
 from cemrs_console.errors import NotFound
-from cemrs_console.workspace import short
+from cemrs_core.plugin import short_form
 
 router = APIRouter(prefix="/api/sessions/{sid}", tags=["sandbox"], responses=ERRORS)
 
@@ -18,7 +18,7 @@ router = APIRouter(prefix="/api/sessions/{sid}", tags=["sandbox"], responses=ERR
 def parse(sid: str, body: ParseIn, request: Request) -> dict[str, Any]:
     """The question a text names, checked against D (a typo is a 400 naming the closest name)."""
     q = console(request).workspace(sid).parse(body.text)
-    return {"question": q.model_dump(mode="json"), "short": short(q), "text": q.question()}
+    return {"question": q.model_dump(mode="json"), "short": short_form(q), "text": q.question()}
 
 
 @router.post("/foils", summary="Answer a foil",
