@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from cemrs_core.plugin import Domain, Entry, Revealed, reveal, task_entries, type_entries
+from cemrs_core.plugin import Domain, Entry, Revealed, provided, reveal, task_entries, type_entries
 
 
 def trait_items(domain: Domain, binary: set[str], owner: str, task: bool = False) -> list[dict[str, Any]]:
@@ -45,12 +45,18 @@ def team_view(domain: Domain, binary: set[str], task: str, coalition: Sequence[s
         groups[rtype]["robots"].append(name)
     sums = []
     if len(coalition) > 1:
+        brought = brings(domain, coalition)
         for u in domain.traits:
             need = float(domain.task(task).requires.get(u, 0.0))
             if need and u not in binary:
-                total = sum(float(domain.robot_types[domain.robot(r).type].traits.get(u, 0.0)) for r in coalition)
-                sums.append({"trait": u, "amount": total, "required": need})
+                sums.append({"trait": u, "amount": brought[u], "required": need})
     return {"task": task, "robots": list(coalition), "groups": list(groups.values()), "sums": sums}
+
+
+def brings(domain: Domain, robots: Sequence[str]) -> dict[str, float]:
+    """What ``robots`` bring together, trait by trait (the coverage rule's sum)."""
+    total = provided(domain.Q, [domain.robot_index[r] for r in robots])
+    return {u: float(total[domain.trait_index[u]]) for u in domain.traits}
 
 
 def shortfalls(domain: Domain, binary: set[str], task: str, short: Iterable[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -62,11 +68,11 @@ def shortfalls(domain: Domain, binary: set[str], task: str, short: Iterable[dict
 def coverage_gap(domain: Domain, binary: set[str], task: str, kept_off: Sequence[str]) -> list[dict[str, Any]]:
     """The traits the task needs that the robots not kept off it fall short of, together."""
     others = [r.name for r in domain.robots if r.name not in kept_off]
+    brought = brings(domain, others)
     out = []
     for u in domain.traits:
         need = float(domain.task(task).requires.get(u, 0.0))
-        total = sum(float(domain.robot_types[domain.robot(r).type].traits.get(u, 0.0)) for r in others)
-        if need and total < need:
+        if need and brought[u] < need:
             holders = sorted({domain.robot(r).type for r in others}, key=list(domain.robot_types).index)
             out.append({"trait": u, "binary": u in binary, "required": need,
                         "entry": Entry("requirement", task, u).path, "others": others, "other_types": holders})
