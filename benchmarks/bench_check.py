@@ -17,11 +17,11 @@ from collections.abc import Iterator
 
 from bench_explain import foils
 
-from cemrs_core.contract import check_solution
-from cemrs_core.domain import Domain
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import builtin_names, load_scenario
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.check import check_solution
+from cemrs_core.model.domain import Domain
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import builtin_names, load_scenario
 
 
 def problems() -> Iterator[tuple[str, Domain]]:
@@ -42,8 +42,8 @@ def median_ms(fn: object, repeats: int = 3) -> float:
 
 def main() -> int:
     plugins = Plugins.load()
-    checked = plugins.session("itags", "cemrs", check=True)
-    unchecked = plugins.session("itags", "cemrs", check=False)
+    checked = plugins.pipeline("itags", "cemrs", check=True)
+    unchecked = plugins.pipeline("itags", "cemrs", check=False)
     print(f"{'problem':<8} {'plan s':>7} {'check S ms':>11} {'share':>6} {'foils':>5} "
           f"{'explain ms':>11} {'unchecked':>10} {'overhead':>9}")
     shares: list[float] = []

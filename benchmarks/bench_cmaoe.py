@@ -22,14 +22,14 @@ import sys
 from collections import Counter
 from collections.abc import Iterator
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import builtin_names, load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.protocols import ExplainContext, Question
-from cemrs_core.solution import Solution
+from cemrs_core.app import CheckedPlanner, pipeline
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.questions import Instead, Order, Question, Why, WhyNot
+from cemrs_core.model.solution import Solution
+from cemrs_core.plugin.protocols import ExplainContext
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import builtin_names, load_scenario
 
 KINDS = ("why", "why_not", "instead", "order")
 
@@ -78,7 +78,7 @@ def run(label: str, cases: Iterator[tuple[str, Domain]], repeats: int, plugins: 
     exact: Counter[str] = Counter()
     n_problems = 0
     for _, domain in cases:
-        system = pipeline.plan(domain, planner, "itags")
+        system = CheckedPlanner(planner, "itags").plan(domain)
         if not system.feasible:
             continue
         n_problems += 1

@@ -31,7 +31,7 @@ from typing import Any
 
 import httpx
 
-from cemrs_core.loader import builtin_names, load_scenario
+from cemrs_core.scenarios.loader import builtin_names, load_scenario
 
 TARGET_MS = 100.0
 

@@ -16,14 +16,14 @@ import statistics
 import sys
 from collections.abc import Iterator
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import builtin_names, load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.protocols import ExplainContext, Question
-from cemrs_core.solution import Solution
+from cemrs_core.app import CheckedPlanner, pipeline
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.questions import Instead, Order, Question, Why, WhyNot
+from cemrs_core.model.solution import Solution
+from cemrs_core.plugin.protocols import ExplainContext
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import builtin_names, load_scenario
 
 TARGET_MS = 50.0
 
@@ -88,7 +88,7 @@ def main() -> int:
     for name, domain in problems(args.seeds):
         if len(domain.robots) != 4 or len(domain.tasks) != 7:
             continue
-        system = pipeline.plan(domain, planner, "itags")
+        system = CheckedPlanner(planner, "itags").plan(domain)
         if not system.feasible:
             print(f"{name:<24} (no feasible S: skipped)")
             continue

@@ -23,9 +23,9 @@ import statistics
 import time
 from dataclasses import dataclass
 
-from cemrs_core import Domain
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import load_scenario
+from cemrs_core.plugin import Domain
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_itags.motion.planner import MotionPlanner, clear_cache
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner

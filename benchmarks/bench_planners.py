@@ -1,7 +1,7 @@
 """Planners side by side: makespan over the best known plan, and plan seconds.
 
 Every planner is asked through the plugin manager, as the CLI asks it, on generated
-search-and-rescue problems (``cemrs_core.generate.sar_problem``) of 4x7, 6x12, 10x20 and
+search-and-rescue problems (``cemrs_core.scenarios.generate.sar_problem``) of 4x7, 6x12, 10x20 and
 20x40 robots x tasks, each plan cold (every path cache emptied first, so the seconds
 include the paths):
 
@@ -32,10 +32,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from cemrs_core import paths as core_paths
-from cemrs_core.errors import CemrsError
-from cemrs_core.generate import sar_problem
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app.manager import Plugins
+from cemrs_core.base.errors import CemrsError
+from cemrs_core.kit import paths as core_paths
+from cemrs_core.scenarios.generate import sar_problem
 
 BEST = Path(__file__).with_name("best_known.json")
 SIZES = {"4x7": (4, 7, range(8)), "6x12": (6, 12, range(5)), "10x20": (10, 20, range(5)),

@@ -1,32 +1,17 @@
-"""cemrs core: the models, rules, plugin machinery, pipeline and command line of cemrs.
+"""cemrs core: the models, rules, planner kit and plugin machinery of cemrs, and its command line.
 
-Plugins import from one module, ``cemrs_core.plugin`` (the front door). The names that
-this package exported before the front door existed (``from cemrs_core import hookimpl,
-PlannerSpec, ...``) still resolve, lazily, to the same objects.
+Two doors lead in, and nothing else of the core is a stable name:
+
+- ``cemrs_core.plugin``, for providers (planners, explainers, comparators, filters, template
+  packs, scenario readers, operators): hooks, descriptors, protocols, models, domain rules
+  and the planner kit.
+- ``cemrs_core.app``, for applications that drive plugins (the CLI, the study, the console):
+  the plugin manager and pipeline, the diagnosis, the operator trial and its scores, the JSON
+  documents and the command context.
+
+The sub-packages are layers, each importing only those below it (an import-linter contract
+holds them to it): ``base`` < ``space`` < ``model`` < ``kit`` and ``scenarios`` < ``plugin``
+< ``app`` < ``cli`` and ``testing``. ``docs/architecture.md`` draws the map.
 """
 
-from __future__ import annotations
-
-from typing import Any
-
 __version__ = "0.1.0"
-
-
-_COMPAT = frozenset({
-    "Allocation", "CemrsError", "Comparator", "ComparatorSpec", "Domain", "EmptyCoalition",
-    "ExplainContext", "Explainer", "ExplainerSpec", "Explanation", "Factor", "Filter",
-    "FilterSpec", "FoilError", "Instead", "Leg", "NoMotionPlan", "NoOptions", "Order",
-    "Planner", "PlannerSpec", "PluginError", "PrecedenceViolation", "Renderer", "RobotPlan",
-    "ScenarioError", "ScenarioReaderSpec", "Solution", "TaskPlan", "TemplatePackSpec",
-    "TraitDeficit", "Why", "WhyNot", "apply_foils", "hookimpl", "parse_foil", "relative_change",
-})
-
-
-def __getattr__(name: str) -> Any:
-    # Lazy, and only for the old names: ``from cemrs_core import rules`` (a submodule) must
-    # not load the plugin machinery while the models are still being imported.
-    if name not in _COMPAT:
-        raise AttributeError(f"module 'cemrs_core' has no attribute '{name}'")
-    from cemrs_core import plugin
-
-    return getattr(plugin, name)

@@ -60,7 +60,7 @@ VERIFIED = "cemrs,cmaoe"  # the built-in explainers declare every number they st
 @pytest.fixture(scope="session", autouse=True)
 def verify_every_explanation():
     """Every explanation the built-in explainers give in the tests is verified
-    (``cemrs_core.verify``); one that does not is an error naming the first mismatch.
+    (``cemrs_core.app.verify``); one that does not is an error naming the first mismatch.
     Set in the environment, so the command-line runs of the tests are verified too."""
     before = os.environ.get("CEMRS_VERIFY")
     os.environ["CEMRS_VERIFY"] = VERIFIED
@@ -129,7 +129,7 @@ class SlowPlanner:
         return self.inner.plan(domain)
 
     def complete(self, domain: Any, allocation: Any, orders: Any = None) -> Any:
-        from cemrs_core.deadline import check_deadline
+        from cemrs_core.kit.deadline import check_deadline
 
         self.calls += 1
         if self.calls > self.quick:

@@ -8,16 +8,16 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from cemrs_core.cli.settings import Settings, absorb, global_options, parse_pairs
-from cemrs_core.errors import FoilError
-from cemrs_core.plugin.manager import KINDS, Plugins
+from cemrs_core.app.manager import KINDS, Plugins
+from cemrs_core.app.options import Settings, absorb, global_options, parse_pairs
+from cemrs_core.base.errors import FoilError
 
 if TYPE_CHECKING:  # a command imports the models, solvers and templates it runs, when it runs
-    from cemrs_core.domain import Domain
-    from cemrs_core.explanation import Explanation
+    from cemrs_core.app.pipeline import Pipeline
+    from cemrs_core.model.domain import Domain
+    from cemrs_core.model.explanation import Explanation
+    from cemrs_core.model.solution import Solution
     from cemrs_core.plugin.protocols import Renderer
-    from cemrs_core.plugin.session import Session
-    from cemrs_core.solution import Solution
 
 
 def _setup(ctx: click.Context, values: dict[str, Any]) -> tuple[Settings, Plugins]:
@@ -38,8 +38,8 @@ def loaded_plugins(ctx: click.Context) -> Plugins:
     return plugins
 
 
-def session(s: Settings, plugins: Plugins, explainer: bool) -> Session:
-    return plugins.session(
+def session(s: Settings, plugins: Plugins, explainer: bool) -> Pipeline:
+    return plugins.pipeline(
         s.planner, s.explainer if explainer else None,
         planner_options=parse_pairs(s.planner_opt, "--planner-opt"),
         explainer_options=parse_pairs(s.explainer_opt, "--explainer-opt"),
@@ -54,8 +54,8 @@ def session(s: Settings, plugins: Plugins, explainer: bool) -> Session:
 @click.pass_context
 def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
     """Plan SCENARIO (a file or a built-in name) and print the system solution S."""
-    from cemrs_core.cli.output import dumps, plan_json, plan_text
-    from cemrs_core.sources import open_scenario
+    from cemrs_core.app.output import dumps, plan_json, plan_text
+    from cemrs_core.app.sources import open_scenario
 
     s, plugins = _setup(ctx, values)
     domain = open_scenario(scenario, plugins)
@@ -70,7 +70,7 @@ def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
 
 def plan_renderer(plugins: Plugins, s: Settings) -> Renderer:
     """The chosen pack for ``cemrs plan``'s text; the English pack words what it lacks."""
-    from cemrs_core.errors import PluginError
+    from cemrs_core.base.errors import PluginError
 
     try:
         fallback = plugins.template_pack("en") if s.templates != "en" else None
@@ -87,14 +87,14 @@ def plan_renderer(plugins: Plugins, s: Settings) -> Renderer:
 @click.pass_context
 def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **values: Any) -> None:
     """Explain the system solution of SCENARIO against a foil."""
-    from cemrs_core.cli.output import dumps, explain_json, question_lines
-    from cemrs_core.foil import parse_foil
-    from cemrs_core.pipeline import check_size
-    from cemrs_core.sources import open_scenario
+    from cemrs_core.app.output import dumps, explain_json, question_lines
+    from cemrs_core.app.pipeline import check_size
+    from cemrs_core.app.sources import open_scenario
+    from cemrs_core.model.questions import parse_question
 
     s, plugins = _setup(ctx, values)
     domain = open_scenario(scenario, plugins)
-    questions = [parse_foil(text, domain) for text in foils]  # before planning: fail fast
+    questions = [parse_question(text, domain) for text in foils]  # before planning: fail fast
     if not questions:
         raise FoilError("give at least one --foil")
     check_size(questions)
@@ -121,7 +121,7 @@ def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **val
 
 def verified(domain: Domain, system: Solution, result: Explanation, threshold: float) -> dict[str, Any]:
     """``--verify``: the keys it adds to the JSON; the time it took goes into the stats."""
-    from cemrs_core.verify import verify
+    from cemrs_core.app.verify import verify
 
     start = time.perf_counter()
     mismatches = verify(domain, system, result, threshold)
@@ -136,7 +136,7 @@ def verified(domain: Domain, system: Solution, result: Explanation, threshold: f
 @click.pass_context
 def plugins_cmd(ctx: click.Context, show_options: bool, **values: Any) -> None:
     """List installed plugins: what each provides, its distribution and version."""
-    from cemrs_core.cli.output import dumps
+    from cemrs_core.app.output import dumps
 
     s, plugins = _setup(ctx, values)
     infos = plugins.describe()
@@ -187,8 +187,8 @@ def _options(plugins: Plugins, kind: str, name: str) -> dict[str, dict[str, Any]
 @click.pass_context
 def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
     """List the built-in scenarios (usable by name as SCENARIO)."""
-    from cemrs_core.catalog import builtin_names, summary
-    from cemrs_core.cli.output import dumps
+    from cemrs_core.app.output import dumps
+    from cemrs_core.scenarios.catalog import builtin_names, summary
 
     s = absorb(ctx, values)
     rows = []

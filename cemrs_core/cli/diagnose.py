@@ -6,9 +6,9 @@ from typing import Any
 
 import click
 
-from cemrs_core.budgets import CHECKS, DEFAULT_BUDGET
+from cemrs_core.app.diagnosis.budgets import CHECKS, DEFAULT_BUDGET
+from cemrs_core.app.options import absorb, global_options
 from cemrs_core.cli.commands import loaded_plugins, session
-from cemrs_core.cli.settings import absorb, global_options
 
 
 @click.command("diagnose")
@@ -30,18 +30,18 @@ def diagnose_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], also
 
     With an infeasible S (no --foil needed): which single values would make D feasible.
     """
-    from cemrs_core.cli.output import dumps, question_lines
-    from cemrs_core.diagnose import diagnose
-    from cemrs_core.diagnosis import diagnosis_json
-    from cemrs_core.foil import parse_foil
-    from cemrs_core.render import render_segments
-    from cemrs_core.sources import open_scenario
+    from cemrs_core.app.diagnosis.results import diagnosis_json
+    from cemrs_core.app.diagnosis.search import diagnose
+    from cemrs_core.app.output import dumps, question_lines
+    from cemrs_core.app.sources import open_scenario
+    from cemrs_core.model.questions import parse_question
+    from cemrs_core.plugin.templates import render_segments
 
     s = absorb(ctx, values)
     plugins = loaded_plugins(ctx)
     domain = open_scenario(scenario, plugins)
-    questions = [parse_foil(text, domain) for text in foils]  # before planning: fail fast
-    others = [[parse_foil(q, domain) for q in group.split(";") if q.strip()] for group in also]
+    questions = [parse_question(text, domain) for text in foils]  # before planning: fail fast
+    others = [[parse_question(q, domain) for q in group.split(";") if q.strip()] for group in also]
     work = session(s, plugins, explainer=False)
     renderer = plugins.renderer(s.templates, s.template_dir)
     system = work.plan(domain)

@@ -17,13 +17,13 @@ from typing import Any
 import click
 
 from cemrs_core import __version__
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.options import Settings, absorb, global_options
+from cemrs_core.base.errors import CemrsError, PluginError
 from cemrs_core.cli.commands import explain_cmd, plan_cmd, plugins_cmd, scenarios_cmd
 from cemrs_core.cli.diagnose import diagnose_cmd
-from cemrs_core.cli.settings import Settings, absorb, global_options
-from cemrs_core.errors import CemrsError, PluginError
 from cemrs_core.plugin.boundary import guard
 from cemrs_core.plugin.descriptors import SubcommandSpec
-from cemrs_core.plugin.manager import Plugins
 
 BUILTIN = (plan_cmd, explain_cmd, diagnose_cmd, plugins_cmd, scenarios_cmd)
 

@@ -5,7 +5,7 @@ Every call into a plugin runs inside ``guard``: an exception that is not already
 the CLI shows the traceback with ``--debug``. A planner is wrapped whole in a
 ``CheckedPlanner``: every ``plan`` and ``complete`` call is guarded, must return a
 ``Solution``, and that solution is checked against the timing semantics
-(``cemrs_core.contract``) before anyone uses it, unless the check is off (``--no-check``).
+(``cemrs_core.model.check``) before anyone uses it, unless the check is off (``--no-check``).
 """
 
 from __future__ import annotations
@@ -15,11 +15,11 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
 
-from cemrs_core.errors import CemrsError, PluginError
+from cemrs_core.base.errors import CemrsError, PluginError
 
 if TYPE_CHECKING:  # the manager imports guard at start-up; the models load when a planner runs
-    from cemrs_core.domain import Domain
-    from cemrs_core.solution import Allocation, Solution
+    from cemrs_core.model.domain import Domain
+    from cemrs_core.model.solution import Allocation, Solution
 
 
 @contextmanager
@@ -63,8 +63,8 @@ class CheckedPlanner:
         return solution
 
     def _accept(self, solution: Any, call: str, domain: Domain, orders: tuple[tuple[str, str], ...]) -> Solution:
-        from cemrs_core.contract import check_solution
-        from cemrs_core.solution import Solution
+        from cemrs_core.model.check import check_solution
+        from cemrs_core.model.solution import Solution
 
         if not isinstance(solution, Solution):
             raise PluginError(f"planner '{self.name}' returned {type(solution).__name__} from {call}, not a Solution")

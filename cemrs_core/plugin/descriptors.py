@@ -8,13 +8,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from cemrs_core.errors import PluginError
+from cemrs_core.base.errors import PluginError
 
 if TYPE_CHECKING:  # this module is imported by every hook module: it loads nothing heavy
     import click
     from pydantic import BaseModel
 
-    from cemrs_core.domain import Domain
+    from cemrs_core.model.domain import Domain
     from cemrs_core.plugin.protocols import Comparator, Explainer, Filter, Operator, Planner
 
 NO_OPTIONS = "cemrs_core.plugin.nooptions:NoOptions"
@@ -138,7 +138,7 @@ class ScenarioReaderSpec(_Spec):
 
     def load(self, path: Path, options: dict[str, Any]) -> ReaderResult:
         """Call ``read`` inside the error boundary and always return a ReaderResult."""
-        from cemrs_core.domain import Domain
+        from cemrs_core.model.domain import Domain
         from cemrs_core.plugin.boundary import guard
 
         with guard("scenario reader", self.name):

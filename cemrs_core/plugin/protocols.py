@@ -7,24 +7,11 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 if TYPE_CHECKING:  # annotations only: the protocols load no model
-    from cemrs_core.domain import Domain
-    from cemrs_core.explanation import Explanation, Factor
-    from cemrs_core.foil import Instead, Order, Why, WhyNot
-    from cemrs_core.observe import Answer, Consult, Repair, Sight
-    from cemrs_core.solution import Allocation, Solution
-
-    Question = WhyNot | Why | Instead | Order
-
-
-def __getattr__(name: str) -> Any:
-    # The union needs the foil models: built when first asked for, not at import.
-    if name != "Question":
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    from cemrs_core.foil import Instead, Order, Why, WhyNot
-
-    union = WhyNot | Why | Instead | Order
-    globals()["Question"] = union
-    return union
+    from cemrs_core.model.domain import Domain
+    from cemrs_core.model.explanation import Explanation, Factor
+    from cemrs_core.model.observe import Answer, Consult, Repair, Sight
+    from cemrs_core.model.questions import Question
+    from cemrs_core.model.solution import Allocation, Solution
 
 
 @runtime_checkable
@@ -57,7 +44,7 @@ class Planner(Protocol):
 class Comparator(Protocol):
     """Lists the factors F in which the system solution S and a foil solution S' differ."""
 
-    def compare(self, domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
+    def compare(self, domain: Domain, system: Solution, foil_solution: Solution) -> list[Factor]:
         """Every factor in which the two (feasible) solutions differ, none marked critical."""
         ...
 

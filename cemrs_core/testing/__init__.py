@@ -21,8 +21,8 @@ checks that too. Both return a list of problems (empty when all is well);
 
 from __future__ import annotations
 
-from cemrs_core.contract import check_solution
-from cemrs_core.domain import Domain
+from cemrs_core.model.check import check_solution
+from cemrs_core.model.domain import Domain
 from cemrs_core.plugin.protocols import Planner
 from cemrs_core.testing.explainers import explainer_contract, template_pack_contract
 from cemrs_core.testing.planners import planner_contract

@@ -6,7 +6,7 @@
 
 Both work with what is installed: the ``itags`` planner, comparator ``cemrs``, filter
 ``threshold`` and (for explainers) pack ``en`` unless told otherwise, through
-``Plugins.load().session(...)`` exactly as the command line builds them.
+``Plugins.load().pipeline(...)`` exactly as the command line builds them.
 """
 
 from __future__ import annotations
@@ -16,23 +16,22 @@ import warnings
 from collections.abc import Sequence
 from typing import Any
 
-from cemrs_core.cli.output import explain_json, question_lines
-from cemrs_core.domain import Domain
-from cemrs_core.explanation import Explanation
-from cemrs_core.foil import Order
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.protocols import Question
-from cemrs_core.plugin.session import Session
-from cemrs_core.render import JinjaRenderer
-from cemrs_core.solution import Solution
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.output import explain_json, question_lines
+from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.explanation import Explanation
+from cemrs_core.model.questions import Order, Question
+from cemrs_core.model.solution import Solution
+from cemrs_core.plugin.templates import JinjaRenderer
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import picks
 
 SCENARIO = "sar-1"
 
 
-def _session(explainer: str, planner: str, templates: str) -> Session:
-    return Plugins.load().session(planner=planner, explainer=explainer, templates=templates)
+def _session(explainer: str, planner: str, templates: str) -> Pipeline:
+    return Plugins.load().pipeline(planner=planner, explainer=explainer, templates=templates)
 
 
 def _foils(domain: Domain, system: Solution) -> dict[str, Question]:
@@ -43,7 +42,7 @@ def _foils(domain: Domain, system: Solution) -> dict[str, Question]:
             "infeasible": picks.infeasible(domain, system)}
 
 
-def _answer(session: Session, domain: Domain, system: Solution, foil: Question, what: str) -> dict[str, Any]:
+def _answer(session: Pipeline, domain: Domain, system: Solution, foil: Question, what: str) -> dict[str, Any]:
     """Explain one foil; the explanation's JSON document (without wall-clock times)."""
     result = session.explain(domain, system, [foil])
     assert isinstance(result, Explanation), f"{what}: returned {type(result).__name__}, not an Explanation"
@@ -59,9 +58,9 @@ class _Shared:
 
     def __init__(self, explainer: str, planner: str, templates: str) -> None:
         self.args = (explainer, planner, templates)
-        self.made: tuple[Session, Domain, Solution] | None = None
+        self.made: tuple[Pipeline, Domain, Solution] | None = None
 
-    def get(self) -> tuple[Session, Domain, Solution]:
+    def get(self) -> tuple[Pipeline, Domain, Solution]:
         if self.made is None:
             session = _session(*self.args)
             domain = load_scenario(SCENARIO)
@@ -134,7 +133,7 @@ def template_pack_contract(pack: str, *, explainers: Sequence[str] | None = None
             if lacks:
                 warnings.warn(f"pack {pack!r} does not support: {lacks}", stacklevel=1)
             for name in supported:
-                session = plugins.session(planner=planner, explainer=name, templates=pack)
+                session = plugins.pipeline(planner=planner, explainer=name, templates=pack)
                 domain = load_scenario(SCENARIO)
                 system = session.plan(domain)
                 foils = _foils(domain, system)

@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import networkx as nx
 
-from cemrs_core import rules
-from cemrs_core.domain import Domain
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.solution import Solution
+from cemrs_core.model import rules
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.questions import Instead, Order, Why, WhyNot
+from cemrs_core.model.solution import Solution
 
 Pair = tuple[str, str]
 

@@ -14,14 +14,14 @@ import json
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from cemrs_core import rules
-from cemrs_core.causes import EmptyCoalition, PrecedenceViolation, TraitDeficit, describe_cause
-from cemrs_core.contract import check_solution
-from cemrs_core.domain import Domain
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model import rules
+from cemrs_core.model.causes import EmptyCoalition, PrecedenceViolation, TraitDeficit, describe_cause
+from cemrs_core.model.check import check_solution
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.solution import Allocation, Solution
 from cemrs_core.plugin.protocols import Planner
-from cemrs_core.solution import Allocation, Solution
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import picks
 
 SCENARIOS = tuple(f"sar-{i}" for i in range(1, 7))

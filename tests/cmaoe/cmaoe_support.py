@@ -11,11 +11,11 @@ import itertools
 import numpy as np
 
 from cemrs_cmaoe.property import Property
-from cemrs_core.domain import Domain
-from cemrs_core.foil import Instead
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.questions import Instead
+from cemrs_core.model.solution import Allocation, Solution
 from cemrs_core.plugin.protocols import ExplainContext, Planner
-from cemrs_core.solution import Allocation, Solution
 
 
 def real_planner() -> Planner:

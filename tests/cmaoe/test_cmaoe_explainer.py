@@ -9,11 +9,11 @@ from cmaoe_support import explain_context, real_planner, uncovering_instead
 
 from cemrs_cmaoe.explainer import CmaoeExplainer
 from cemrs_cmaoe.options import CmaoeOptions
-from cemrs_core import pipeline
-from cemrs_core.errors import CemrsError
-from cemrs_core.foil import Order, Why, WhyNot
-from cemrs_core.loader import load_scenario
-from cemrs_core.solution import Solution
+from cemrs_core.app import pipeline
+from cemrs_core.base.errors import CemrsError
+from cemrs_core.model.questions import Order, Why, WhyNot
+from cemrs_core.model.solution import Solution
+from cemrs_core.scenarios.loader import load_scenario
 
 
 @pytest.fixture(scope="module")

@@ -5,10 +5,10 @@ from __future__ import annotations
 import pytest
 
 from cemrs_cmaoe.property import property_of
-from cemrs_core.errors import FoilError
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.loader import load_scenario
-from cemrs_core.solution import Solution, TaskPlan
+from cemrs_core.base.errors import FoilError
+from cemrs_core.model.questions import Instead, Order, Why, WhyNot
+from cemrs_core.model.solution import Solution, TaskPlan
+from cemrs_core.scenarios.loader import load_scenario
 
 DOMAIN = load_scenario("sar-1")
 ALLOC = {"D1": ["firetruck1"], "D2": ["firetruck2"], "D3": ["dumptruck1"], "H1": ["ambulance1"],

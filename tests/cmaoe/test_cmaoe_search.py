@@ -14,10 +14,10 @@ from cmaoe_support import brute_force, real_planner, uncovering_instead
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import property_of
 from cemrs_cmaoe.search import closest_solution, compositions
-from cemrs_core.domain import Domain
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.loader import load_scenario
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.questions import Instead, Order, Why, WhyNot
 from cemrs_core.plugin import Allocation, NoMotionPlan, Solution
+from cemrs_core.scenarios.loader import load_scenario
 
 
 @pytest.fixture(scope="module")

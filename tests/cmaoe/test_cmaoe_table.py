@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from cemrs_cmaoe.table import objective_factors, objective_table
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.solution import Solution, TaskPlan
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.solution import Solution, TaskPlan
+from cemrs_core.scenarios.loader import load_scenario
 
 DOMAIN = load_scenario("sar-1")
 BASE = {"D1": ["ambulance1"], "D2": ["dumptruck1"], "D3": ["dumptruck1"], "H1": ["ambulance1"],

@@ -12,11 +12,11 @@ from conftest import SlowPlanner
 
 from cemrs_cmaoe.explainer import CmaoeExplainer
 from cemrs_cmaoe.options import CmaoeOptions
-from cemrs_core import pipeline
-from cemrs_core.errors import CemrsError
-from cemrs_core.explanation import Explanation
-from cemrs_core.foil import Why
-from cemrs_core.loader import load_scenario
+from cemrs_core.app import pipeline
+from cemrs_core.base.errors import CemrsError
+from cemrs_core.model.explanation import Explanation
+from cemrs_core.model.questions import Why
+from cemrs_core.scenarios.loader import load_scenario
 
 LIMIT = 1.5  # s; a slow call sleeps longer than this, a quick one (sar-1) takes milliseconds
 PLANNER = real_planner()

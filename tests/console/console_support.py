@@ -20,8 +20,9 @@ from conftest import CRANE
 from cemrs_console.app import create_app
 from cemrs_console.config import Choices, ConsoleConfig
 from cemrs_console.server import Background
+from cemrs_core.app import Plugins
 from cemrs_core.cli.main import main
-from cemrs_core.plugin import Domain, Plugins, save_scenario
+from cemrs_core.plugin import Domain, save_scenario
 
 with warnings.catch_warnings():  # Starlette asks for httpx2; httpx is what FastAPI's TestClient documents
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient` is deprecated")

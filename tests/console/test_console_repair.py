@@ -8,7 +8,8 @@ from typing import Any
 import pytest
 from console_support import client, post, session
 
-from cemrs_core.plugin import Plugins, load_scenario, save_scenario
+from cemrs_core.app import Plugins
+from cemrs_core.plugin import load_scenario, save_scenario
 
 SPEED = "robot_types.ambulance.speed"
 
@@ -41,7 +42,7 @@ def test_replanning_gives_the_plan_cemrs_plan_gives_for_the_repaired_d(tmp_path:
     state = post(c, sid, "replan")
     assert not state["stale"]
     repaired = load_scenario("sar-1").with_speed("ambulance", 2)
-    expected = Plugins.load().session("itags", None).plan(repaired).to_json()
+    expected = Plugins.load().pipeline("itags", None).plan(repaired).to_json()
     assert state["plan"]["solution"] == expected
     assert state["plan"]["solution"]["makespan"] != session(c)["plan"]["solution"]["makespan"]
 

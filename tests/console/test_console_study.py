@@ -11,7 +11,8 @@ import pytest
 from console_support import client, corrupt, post, session
 
 from cemrs_console.study import CSV_COLUMNS
-from cemrs_core.plugin import COLUMNS, RepairMade, differences, load_with_truth, parse_entry, score, value_of
+from cemrs_core.app import COLUMNS, RepairMade, load_with_truth, score
+from cemrs_core.plugin import differences, parse_entry, value_of
 
 FIRST = "Does this plan look correct?"
 

@@ -24,7 +24,7 @@ from test_console_a11y import serious
 from cemrs_console.app import create_app
 from cemrs_console.config import ConsoleConfig
 from cemrs_console.server import Background
-from cemrs_core.plugin import Plugins
+from cemrs_core.app import Plugins
 
 with warnings.catch_warnings():  # as console_support: httpx is what FastAPI's TestClient documents
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient` is deprecated")

@@ -9,7 +9,7 @@ import yaml
 from conftest import run_cli
 
 RAISING_PLANNER = """
-from cemrs_core import PlannerSpec, hookimpl
+from cemrs_core.plugin import PlannerSpec, hookimpl
 
 class Boom:
     def plan(self, domain):
@@ -145,7 +145,7 @@ def test_a_directory_is_not_a_scenario(tmp_path):
 
 
 def test_explaining_an_infeasible_plan_says_why_there_is_nothing_to_contrast(tmp_path):
-    from cemrs_core.loader import load_scenario, save_scenario
+    from cemrs_core.scenarios.loader import load_scenario, save_scenario
 
     path = tmp_path / "impossible.yaml"
     save_scenario(load_scenario("sar-2").with_requirement("D3", "capacity", 99999), path)

@@ -7,9 +7,9 @@ import time
 
 import pytest
 
-from cemrs_core.deadline import PathsTimeout, check_deadline, paths_deadline
-from cemrs_core.domain import Map
-from cemrs_core.paths import ShortestPaths
+from cemrs_core.kit.deadline import PathsTimeout, check_deadline, paths_deadline
+from cemrs_core.kit.paths import ShortestPaths
+from cemrs_core.model.domain import Map
 
 
 def test_an_inner_deadline_keeps_the_earlier_one_and_the_outer_comes_back() -> None:

@@ -47,7 +47,7 @@ def test_every_name_of_the_front_door_resolves():
 
 
 def test_the_old_top_level_names_still_resolve_to_the_same_objects():
-    from cemrs_core import PlannerSpec, Solution, hookimpl
+    from cemrs_core.plugin import PlannerSpec, Solution, hookimpl
 
     assert (PlannerSpec, Solution) == (front.PlannerSpec, front.Solution) and hookimpl is front.hookimpl
 

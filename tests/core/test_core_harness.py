@@ -4,19 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from cemrs_core.entries import Entry, value_of
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin import (
-    OperatorSpec,
-    Repair,
-    Truth,
-    WhyNot,
-    hookimpl,
-    parse_entry,
-    run_operator,
-    with_value,
-)
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app import Truth, run_operator
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.entries import Entry, value_of
+from cemrs_core.plugin import OperatorSpec, Repair, WhyNot, hookimpl, parse_entry, with_value
+from cemrs_core.scenarios.loader import load_scenario
 
 
 class Trusting:
@@ -85,7 +77,7 @@ def test_an_operator_registered_by_the_hook_is_found_with_its_options(plugins):
 
 def test_a_trusting_operator_on_a_correct_domain_scores_right_both_times(plugins):
     d = load_scenario("sar-1")
-    result = run_operator(plugins.session("itags", "cemrs"), plugins.operator("trusting"), d, Truth(()))
+    result = run_operator(plugins.pipeline("itags", "cemrs"), plugins.operator("trusting"), d, Truth(()))
     s = result.score
     assert (s.idp, s.ida, s.repairs, s.remaining, result.foils) == (1, 1, 0, 0, 0)
 
@@ -95,7 +87,7 @@ def test_the_fixer_repairs_a_wrong_trait_the_explanation_reveals(plugins):
     wrong = Entry("trait", "dumptruck", "forklift")
     corrupted = with_value(truth_d, wrong, 0.0)  # the dump truck "has no forklift"
     truth = Truth(((wrong, 1.0),))
-    result = run_operator(plugins.session("itags", "cemrs"), plugins.operator("fixer"), corrupted, truth)
+    result = run_operator(plugins.pipeline("itags", "cemrs"), plugins.operator("fixer"), corrupted, truth)
     s = result.score
     assert s.injected == {"robot": 1, "task": 0, "speed": 0} and s.still_wrong["robot"] == 0
     assert s.percent("robot") == 0.0 and s.percent("task") is None
@@ -108,6 +100,6 @@ def test_the_explainer_revealing_nothing_leaves_the_error(plugins):
     truth_d = load_scenario("sar-1")
     wrong = Entry("trait", "dumptruck", "forklift")
     truth = Truth(((wrong, 1.0),))
-    session = plugins.session("itags", "cmaoe")
+    session = plugins.pipeline("itags", "cmaoe")
     result = run_operator(session, plugins.operator("fixer"), with_value(truth_d, wrong, 0.0), truth)
     assert result.score.percent("robot") == 100.0 and result.score.repairs == 0 and result.score.ida == 0

@@ -7,7 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from cemrs_core import (
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.pipeline import explain
+from cemrs_core.app.sources import open_scenario
+from cemrs_core.base.errors import ScenarioError
+from cemrs_core.plugin import (
     ComparatorSpec,
     Domain,
     ExplainContext,
@@ -17,13 +21,10 @@ from cemrs_core import (
     FilterSpec,
     ScenarioReaderSpec,
     hookimpl,
-    parse_foil,
+    parse_question,
 )
-from cemrs_core.errors import ScenarioError
-from cemrs_core.loader import load_scenario
-from cemrs_core.pipeline import explain, plan
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.sources import open_scenario
+from cemrs_core.plugin.boundary import CheckedPlanner
+from cemrs_core.scenarios.loader import load_scenario
 
 
 class MakespanOnly:
@@ -53,9 +54,9 @@ class Terse:
     """An explainer that reports the makespans only, through the context's parts."""
 
     def explain(self, domain, system, foils, context: ExplainContext) -> Explanation:
-        from cemrs_core.foil import apply_foils
+        from cemrs_core.model.questions import apply_foil
 
-        applied = apply_foils(domain, system.alloc(domain), foils)
+        applied = apply_foil(domain, system.alloc(domain), foils)
         foil = context.planner.complete(domain, applied.allocation, applied.orders)
         factors = context.filter.select(context.comparator.compare(domain, system, foil), context.threshold)
         return Explanation(explainer="terse", foil=list(foils), system=system, foil_solution=foil,
@@ -80,12 +81,12 @@ def test_inline_explainer_comparator_and_filter_through_the_pipeline(builtins):
     try:
         domain = load_scenario("sar-2")
         planner = builtins.planner("itags")
-        system = plan(domain, planner, "itags")
+        system = CheckedPlanner(planner, "itags").plan(domain)
         spare = next(r.name for r in domain.robots if r.name not in system.allocation["D1"])
         context = ExplainContext(planner=planner, planner_name="itags",
                                  comparator=builtins.comparator("makespan-only"),
                                  filter=builtins.filter("all"), renderer=builtins.renderer("en"), threshold=0.1)
-        foil = [parse_foil(f"{spare} -> D1", domain)]  # adding a robot keeps D1 covered
+        foil = [parse_question(f"{spare} -> D1", domain)]  # adding a robot keeps D1 covered
         result = explain(domain, system, foil, builtins.explainer("terse"), "terse", context)
         assert [f.kind for f in result.factors] == ["makespan"] and result.factors[0].critical
         assert result.stats["explain_seconds"] > 0
@@ -100,13 +101,13 @@ def test_swapped_comparator_reaches_the_cemrs_explainer(builtins):
     try:
         domain = load_scenario("sar-1")
         planner = builtins.planner("itags")
-        system = plan(domain, planner, "itags")
+        system = CheckedPlanner(planner, "itags").plan(domain)
         context = ExplainContext(planner=planner, planner_name="itags",
                                  comparator=builtins.comparator("makespan-only"),
                                  filter=builtins.filter("threshold"), renderer=builtins.renderer("en"), threshold=0.1)
         task = "D1"
         spare = next(r.name for r in domain.robots if r.name not in system.allocation[task])
-        result = explain(domain, system, [parse_foil(f"{spare} -> {task}", domain)],
+        result = explain(domain, system, [parse_question(f"{spare} -> {task}", domain)],
                          builtins.explainer("cemrs"), "cemrs", context)
         if result.feasible:
             assert {f.kind for f in result.factors} == {"makespan"}  # only what our comparator found

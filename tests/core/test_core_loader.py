@@ -9,8 +9,8 @@ from typing import Any
 import pytest
 import yaml
 
-from cemrs_core.errors import ScenarioError
-from cemrs_core.loader import builtin_names, load_scenario, save_scenario
+from cemrs_core.base.errors import ScenarioError
+from cemrs_core.scenarios.loader import builtin_names, load_scenario, save_scenario
 
 
 def write(tmp_path: Path, data: Any, name: str = "s.yaml") -> Path:

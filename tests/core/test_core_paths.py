@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cemrs_core.domain import Map
-from cemrs_core.loader import load_scenario
-from cemrs_core.paths import PathPlan, ShortestPaths, map_fingerprint
+from cemrs_core.kit.paths import PathPlan, ShortestPaths, map_fingerprint
+from cemrs_core.model.domain import Map
+from cemrs_core.scenarios.loader import load_scenario
 
 BLOCK = {"bounds": [0, 0, 100, 100], "obstacles": [{"rect": [40, 40, 20, 20]}]}
 
@@ -121,9 +121,9 @@ def test_small_visibility_graphs_get_scipys_shortest_paths_without_scipy(seed: i
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import shortest_path
 
-    from cemrs_core.dijkstra import all_pairs
-    from cemrs_core.generate import sar_problem
-    from cemrs_core.visibility import SMALL_GRAPH, PolygonPaths
+    from cemrs_core.kit.dijkstra import all_pairs
+    from cemrs_core.kit.visibility import SMALL_GRAPH, PolygonPaths
+    from cemrs_core.scenarios.generate import sar_problem
 
     for world in (load_scenario(f"sar-{seed + 1}").map, load_scenario(f"sar-{seed + 4}").map,
                   sar_problem(4, 7, seed).map):

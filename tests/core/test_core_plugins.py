@@ -8,11 +8,11 @@ import sys
 import pytest
 from pydantic import BaseModel
 
-from cemrs_core import PlannerSpec, Solution, TemplatePackSpec, hookimpl
-from cemrs_core.errors import OptionError, PluginError, UnknownPluginError
-from cemrs_core.loader import load_scenario
-from cemrs_core.pipeline import plan
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app.manager import Plugins
+from cemrs_core.base.errors import OptionError, PluginError, UnknownPluginError
+from cemrs_core.plugin import PlannerSpec, Solution, TemplatePackSpec, hookimpl
+from cemrs_core.plugin.boundary import CheckedPlanner
+from cemrs_core.scenarios.loader import load_scenario
 
 
 class EchoOptions(BaseModel):
@@ -108,7 +108,7 @@ def test_a_plugin_that_raises_becomes_one_named_error(plugins):
     plugins.register(RaisingPlugin(), "raising")
     expected = r"^planner 'raising' failed in plan: ZeroDivisionError: division by zero"
     with pytest.raises(PluginError, match=expected) as info:
-        plan(load_scenario("sar-1"), plugins.planner("raising"), "raising")
+        CheckedPlanner(plugins.planner("raising"), "raising").plan(load_scenario("sar-1"))
     assert isinstance(info.value.__cause__, ZeroDivisionError)  # --debug shows this traceback
 
 
@@ -146,7 +146,7 @@ def test_builtins_are_discovered_from_installed_metadata():
 
 def test_third_party_distribution_is_discovered(plugin_site, monkeypatch):
     env = plugin_site("cemrs-idle", {"cemrs_idle.py": """
-        from cemrs_core import PlannerSpec, Solution, hookimpl
+        from cemrs_core.plugin import PlannerSpec, Solution, hookimpl
 
         class Idle:
             def plan(self, domain):
@@ -190,7 +190,7 @@ def test_disable_plugins_by_environment(monkeypatch):
 def test_core_imports_no_plugin():
     import subprocess
 
-    code = ("import cemrs_core.cli.main, cemrs_core.plugin.manager, sys; "
+    code = ("import cemrs_core.cli.main, cemrs_core.app.manager, sys; "
             "print(sorted(m for m in sys.modules if m.startswith('cemrs_') and not m.startswith('cemrs_core')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from cemrs_core.loader import load_scenario
 from cemrs_core.plugin import (
     EPS,
     Allocation,
@@ -19,6 +18,7 @@ from cemrs_core.plugin import (
     shortfall,
 )
 from cemrs_core.plugin import precedence_causes as _precedence_causes
+from cemrs_core.scenarios.loader import load_scenario
 
 DOMAIN = load_scenario("sar-1")
 TASKS = [t.name for t in DOMAIN.tasks]
@@ -97,8 +97,8 @@ def test_find_cycle_names_a_cycle_with_its_first_task_repeated() -> None:
 def test_the_domain_model_uses_the_same_cycle_rule(tiny) -> None:
     import pytest
 
-    from cemrs_core.loader import parse_scenario
     from cemrs_core.plugin import ScenarioError
+    from cemrs_core.scenarios.loader import parse_scenario
 
     tiny["precedence"] = [["A", "B"], ["B", "A"]]
     with pytest.raises(ScenarioError, match="cycle A -> B -> A"):

@@ -49,8 +49,8 @@ def test_options_and_planning_load_what_they_use() -> None:
 
 
 def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
-    from cemrs_core.catalog import builtin_names, summary
-    from cemrs_core.loader import load_scenario
+    from cemrs_core.scenarios.catalog import builtin_names, summary
+    from cemrs_core.scenarios.loader import load_scenario
 
     for name in builtin_names():
         domain, listed = load_scenario(name), summary(name)
@@ -59,7 +59,7 @@ def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
 
 DEFERRED = """
 import sys
-from cemrs_core.lazy import deferred_module
+from cemrs_core.base.lazy import deferred_module
 with deferred_module("difflib", "SequenceMatcher"):
     import difflib
     Stand = difflib.SequenceMatcher  # what a module reads at import time, as cp_model reads pd.Index
@@ -81,7 +81,7 @@ def test_a_deferred_module_is_the_real_one_once_used() -> None:
 
 EARLY = """
 import sys
-from cemrs_core.lazy import deferred_module
+from cemrs_core.base.lazy import deferred_module
 with deferred_module("difflib", "SequenceMatcher"):
     import difflib
     early = difflib.Differ  # a name it was not given: the real module is imported at once

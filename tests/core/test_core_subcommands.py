@@ -8,7 +8,8 @@ from conftest import run_cli
 
 HELLO = """
     import click
-    from cemrs_core.plugin import CemrsError, SubcommandSpec, global_options, hookimpl
+    from cemrs_core.app import global_options
+    from cemrs_core.plugin import CemrsError, SubcommandSpec, hookimpl
 
     @click.command("hello")
     @click.argument("who")

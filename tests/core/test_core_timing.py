@@ -14,13 +14,13 @@ import pytest
 import yaml
 from conftest import TINY
 
-from cemrs_core import rules
-from cemrs_core.causes import EmptyCoalition, NoMotionPlan, PrecedenceViolation, TraitDeficit
-from cemrs_core.contract import check_solution
-from cemrs_core.domain import Domain
-from cemrs_core.loader import load_scenario, parse_scenario
-from cemrs_core.solution import Allocation
-from cemrs_core.timing import schedule_allocation
+from cemrs_core.kit.schedule import schedule_allocation
+from cemrs_core.model import rules
+from cemrs_core.model.causes import EmptyCoalition, NoMotionPlan, PrecedenceViolation, TraitDeficit
+from cemrs_core.model.check import check_solution
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.solution import Allocation
+from cemrs_core.scenarios.loader import load_scenario, parse_scenario
 
 SAR = [f"sar-{i}" for i in range(1, 7)]
 

@@ -10,21 +10,10 @@ from __future__ import annotations
 from functools import cache
 from pathlib import Path
 
-from cemrs_core.plugin import (
-    Diagnosis,
-    Domain,
-    Entry,
-    Question,
-    Solution,
-    Why,
-    WhyNot,
-    diagnose,
-    load_scenario,
-    save_scenario,
-    with_value,
-)
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.session import Session
+from cemrs_core.app import Diagnosis, diagnose
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.plugin import Domain, Entry, Question, Solution, Why, WhyNot, load_scenario, save_scenario, with_value
 
 FIRETRUCK_SPEED = Entry("speed", "firetruck")  # 7 m/s; halved, the fire trucks lose C1 to the ambulance
 FIRETRUCK_ARM = Entry("trait", "firetruck", "arm")  # 1; without it no fire truck can clear debris
@@ -47,9 +36,9 @@ def plugins() -> Plugins:
     return Plugins.load(strict=True)
 
 
-def fresh_session() -> Session:
+def fresh_session() -> Pipeline:
     """A session of its own: a planner with an empty path cache."""
-    return plugins().session("itags", None)
+    return plugins().pipeline("itags", None)
 
 
 @cache
@@ -71,7 +60,7 @@ def corrupted(name: str) -> Domain:
 
 
 @cache
-def system(name: str) -> tuple[Session, Solution]:
+def system(name: str) -> tuple[Pipeline, Solution]:
     """S for the corrupted domain, with the session that planned it (its paths cached)."""
     work = fresh_session()
     return work, work.plan(corrupted(name))

@@ -19,18 +19,9 @@ from diagnose_support import (
     true_plan,
 )
 
-from cemrs_core.plugin import (
-    Candidate,
-    CemrsError,
-    Diagnosis,
-    Domain,
-    FoilError,
-    Solution,
-    diagnose,
-    parse_foil,
-    with_value,
-)
-from cemrs_core.plugin.session import Session
+from cemrs_core.app import Candidate, Diagnosis, diagnose
+from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.plugin import CemrsError, Domain, FoilError, Solution, parse_question, with_value
 
 
 def first(d: Diagnosis) -> Candidate:
@@ -86,7 +77,7 @@ def test_two_errors_need_a_pair_and_the_pair_that_restores_both_comes_first() ->
 
 
 def test_a_correct_domain_and_a_worse_foil_find_nothing_and_say_so() -> None:
-    d = diagnose(fresh_session(), sar1(), true_plan(), [parse_foil("D3: dumptruck1 => ambulance1", sar1())],
+    d = diagnose(fresh_session(), sar1(), true_plan(), [parse_question("D3: dumptruck1 => ambulance1", sar1())],
                  checks=0)
     assert not d.base.feasible and d.base.shortfalls == 2  # the ambulance lacks capacity and a forklift
     assert d.successes == [] and d.stats["singles"] > 40 and d.stats["pairs"] > 0
@@ -146,7 +137,7 @@ class Counting:
 def test_the_budget_counts_planner_calls_and_stops_the_search_there(budget: int) -> None:
     work, s = system("speed")
     counting = Counting(work.planner)
-    d = diagnose(Session(counting, None, "", None), corrupted("speed"), s,  # type: ignore[arg-type]
+    d = diagnose(Pipeline(counting, None, "", None), corrupted("speed"), s,  # type: ignore[arg-type]
                  expecting_the_true_plan(s), budget=budget, checks=0)
     assert counting.calls == d.completes == budget and d.plans == 0 and d.exhausted
     assert d.to_json()["budget"] == {"limit": budget, "used": budget, "completes": budget, "plans": 0,
@@ -169,7 +160,7 @@ def test_a_whole_search_stays_within_the_default_budget_and_counts_every_call() 
 def test_the_planner_is_asked_about_the_best_success_only() -> None:
     work, s = system("trait")
     counting = Counting(work.planner)
-    d = diagnose(Session(counting, None, "", None), corrupted("trait"), s,  # type: ignore[arg-type]
+    d = diagnose(Pipeline(counting, None, "", None), corrupted("trait"), s,  # type: ignore[arg-type]
                  expecting_the_true_plan(s), checks=1)
     assert d.plans == 1 and counting.calls == d.completes + 1
     assert first(d).chosen is True  # with the arm back, the planner plans what the operator expects
@@ -181,4 +172,4 @@ def test_without_a_foil_or_with_one_that_asks_nothing_new_it_is_an_error() -> No
         diagnose(fresh_session(), sar1(), true_plan(), [])
     holder = true_plan().allocation["D1"][0]
     with pytest.raises(FoilError, match="asks nothing new"):
-        diagnose(fresh_session(), sar1(), true_plan(), [parse_foil(f"{holder} -> D1", sar1())])
+        diagnose(fresh_session(), sar1(), true_plan(), [parse_question(f"{holder} -> D1", sar1())])

@@ -11,7 +11,8 @@ import pytest
 from conftest import ROOT, run_cli
 from diagnose_support import corrupted, diagnosed, expecting_the_true_plan, plugins, short_form, system, write
 
-from cemrs_core.plugin import Diagnosis, Domain
+from cemrs_core.app import Diagnosis
+from cemrs_core.plugin import Domain
 
 DE_TEMPLATES = ROOT / "docs" / "examples" / "templates_de" / "cemrs_templates_de" / "templates"
 

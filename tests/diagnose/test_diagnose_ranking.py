@@ -11,21 +11,20 @@ from pathlib import Path
 from conftest import run_cli
 from diagnose_support import corrupted, diagnosed, fresh_session, plugins
 
+from cemrs_core.app import Diagnosis, diagnose
+from cemrs_core.app.pipeline import Pipeline
 from cemrs_core.plugin import (
-    Diagnosis,
     Domain,
     Entry,
     Question,
     Solution,
     Why,
     WhyNot,
-    diagnose,
     load_scenario,
-    parse_foil,
+    parse_question,
     save_scenario,
     with_value,
 )
-from cemrs_core.plugin.session import Session
 
 FIRETRUCK_SPEED = Entry("speed", "firetruck")
 AMBULANCE_SPEED = Entry("speed", "ambulance")
@@ -38,7 +37,7 @@ def fast_firetrucks() -> Domain:
 
 
 @cache
-def sar3_session() -> tuple[Session, Solution]:
+def sar3_session() -> tuple[Pipeline, Solution]:
     work = fresh_session()
     return work, work.plan(fast_firetrucks())
 
@@ -60,7 +59,7 @@ def sar3(also: tuple[str, ...] = ()) -> Diagnosis:
     work, s = sar3_session()
     domain = fast_firetrucks()
     return diagnose(work, domain, s, expected_questions(),
-                    also=[[parse_foil(q, domain) for q in foil.split(";")] for foil in also])
+                    also=[[parse_question(q, domain) for q in foil.split(";")] for foil in also])
 
 
 def words(d: Diagnosis, domain: Domain) -> list[str]:

@@ -50,10 +50,11 @@ def test_site_builds_strictly_with_every_page(site: Path) -> None:
 
 def test_api_page_is_generated_from_the_docstrings(site: Path) -> None:
     html = (site / "reference" / "api" / "index.html").read_text(encoding="utf-8")
-    for name in ("cemrs_core.solution.Solution", "cemrs_core.solution.Solution.causes",
-                 "cemrs_core.contract.check_solution", "cemrs_core.domain.Domain", "cemrs_core.causes.TraitDeficit",
-                 "cemrs_core.explanation.Factor", "cemrs_core.foil.WhyNot", "cemrs_core.plugin.descriptors.PlannerSpec",
-                 "cemrs_core.plugin.protocols.Planner", "cemrs_core.rules.covers"):
+    for name in ("cemrs_core.model.solution.Solution", "cemrs_core.model.solution.Solution.causes",
+                 "cemrs_core.model.check.check_solution", "cemrs_core.model.domain.Domain",
+                 "cemrs_core.model.causes.TraitDeficit", "cemrs_core.model.explanation.Factor",
+                 "cemrs_core.model.questions.WhyNot", "cemrs_core.plugin.descriptors.PlannerSpec",
+                 "cemrs_core.plugin.protocols.Planner", "cemrs_core.model.rules.covers"):
         assert f'id="{name}"' in html, f"{name} is not rendered on the API page"
     text = page_text(site, "reference/api")
     assert "An infeasible solution carries its causes" in text  # Solution's docstring

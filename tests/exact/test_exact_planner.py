@@ -8,9 +8,10 @@ import json
 
 import pytest
 
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin import Allocation, OptionError, Plugins, TraitDeficit
+from cemrs_core.app import Plugins
+from cemrs_core.plugin import Allocation, OptionError, TraitDeficit
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import check_solution
 from cemrs_exact import planner as exact_module
 from cemrs_exact.options import ExactOptions

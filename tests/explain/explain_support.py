@@ -6,14 +6,14 @@ import re
 from collections.abc import Sequence
 from functools import lru_cache
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.explanation import Explanation, Factor
-from cemrs_core.foil import parse_foil
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
+from cemrs_core.app import CheckedPlanner, pipeline
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.explanation import Explanation, Factor
+from cemrs_core.model.questions import parse_question
+from cemrs_core.model.solution import Solution
 from cemrs_core.plugin.protocols import Comparator, ExplainContext, Filter
-from cemrs_core.solution import Solution
+from cemrs_core.scenarios.loader import load_scenario
 
 PLUGINS = Plugins.load()
 PLANNER = PLUGINS.planner("itags")
@@ -22,7 +22,7 @@ SCENARIOS = [f"sar-{i}" for i in range(1, 7)]
 
 @lru_cache(maxsize=64)
 def _plan(domain_json: str) -> Solution:
-    return pipeline.plan(Domain.model_validate_json(domain_json), PLANNER, "itags")
+    return CheckedPlanner(PLANNER, "itags").plan(Domain.model_validate_json(domain_json))
 
 
 def plan(domain: Domain) -> Solution:
@@ -46,7 +46,7 @@ def context(threshold: float = 0.1, comparator: Comparator | None = None,
 def explain(domain: Domain, foils: Sequence[str], threshold: float = 0.1,
             comparator: Comparator | None = None, filter_: Filter | None = None,
             style: str = "detailed") -> Explanation:
-    questions = [parse_foil(f, domain) for f in foils]
+    questions = [parse_question(f, domain) for f in foils]
     explainer = PLUGINS.explainer("cemrs", {"style": style})
     return pipeline.explain(domain, plan(domain), questions, explainer, "cemrs",
                             context(threshold, comparator, filter_))

@@ -22,11 +22,11 @@ from explain_support import (
     single_tasks,
 )
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.errors import FoilError
-from cemrs_core.explanation import Factor
-from cemrs_core.foil import parse_foil
+from cemrs_core.app import CheckedPlanner, pipeline
+from cemrs_core.base.errors import FoilError
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.explanation import Factor
+from cemrs_core.model.questions import parse_question
 from cemrs_core.plugin import EmptyCoalition, NoMotionPlan, PrecedenceViolation, Solution, TraitDeficit
 from cemrs_explain.explainer import CemrsExplainer
 
@@ -194,9 +194,9 @@ def test_a_foil_better_than_s_says_the_planner_is_not_optimal() -> None:
     base = context()
     ctx = type(base)(planner=planner, planner_name="itags", comparator=base.comparator, filter=base.filter,
                      renderer=base.renderer, threshold=base.threshold)
-    system = pipeline.plan(domain, planner, "itags")
+    system = CheckedPlanner(planner, "itags").plan(domain)
     assert system.allocation["L1"] == ["crane1"]
-    questions = [parse_foil(q, domain) for q in BETTER]
+    questions = [parse_question(q, domain) for q in BETTER]
     e = pipeline.explain(domain, system, questions, PLUGINS.explainer("cemrs"), "cemrs", ctx)
     assert e.feasible and e.details["better_than_system"]
     span = factor(e, "makespan")
@@ -353,5 +353,5 @@ def test_a_swapped_comparator_and_filter_are_the_ones_used() -> None:
 def test_an_infeasible_system_solution_cannot_be_contrasted() -> None:
     broken = Solution(feasible=False, makespan=None, allocation={}, causes=[EmptyCoalition(task="D1")])
     with pytest.raises(Exception, match="system's solution is infeasible"):
-        pipeline.explain(SAR1, broken, [parse_foil("dumptruck1 -> D1", SAR1)], CemrsExplainer(), "cemrs",
+        pipeline.explain(SAR1, broken, [parse_question("dumptruck1 -> D1", SAR1)], CemrsExplainer(), "cemrs",
                          context())

@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from cemrs_core.explanation import Factor
-from cemrs_core.loader import load_scenario
-from cemrs_core.solution import RobotPlan, Solution, TaskPlan
+from cemrs_core.model.explanation import Factor
+from cemrs_core.model.solution import RobotPlan, Solution, TaskPlan
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_explain.comparator import CemrsComparator
 from cemrs_explain.threshold import ThresholdFilter
 

@@ -10,12 +10,12 @@ from typing import Any
 import pytest
 from explain_support import PLANNER, PLUGINS, context, explain, plan, scenario
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.explanation import Explanation
-from cemrs_core.foil import Instead, Why, WhyNot, apply_foils, parse_foil
-from cemrs_core.rules import covers
-from cemrs_core.solution import Allocation, Solution, task_order
+from cemrs_core.app import pipeline
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.explanation import Explanation
+from cemrs_core.model.questions import Instead, Why, WhyNot, apply_foil, parse_question
+from cemrs_core.model.rules import covers
+from cemrs_core.model.solution import Allocation, Solution, task_order
 from cemrs_explain.nearest import BUDGET, nearest_foil
 
 
@@ -23,8 +23,8 @@ def closest_by_brute_force(domain: Domain, system: Solution, foils: list[str],
                            most: int) -> tuple[int, float] | None:
     """(distance to A', makespan) of the closest, then shortest, feasible allocation that
     keeps every question's entries, over every allocation within ``most`` changes of A'."""
-    questions = [parse_foil(f, domain) for f in foils]
-    target = apply_foils(domain, system.alloc(domain), questions, task_order(system)).allocation.matrix(domain)
+    questions = [parse_question(f, domain) for f in foils]
+    target = apply_foil(domain, system.alloc(domain), questions, task_order(system)).allocation.matrix(domain)
     fixed = set()
     for q in questions:
         if isinstance(q, WhyNot):
@@ -123,15 +123,15 @@ def test_the_nearest_plan_is_deterministic() -> None:
     foil = f"why is {system.allocation[victim][0]} assigned to {victim}"
     answers = []
     for _ in range(2):
-        fresh = PLUGINS.session("itags", "cemrs")  # a new planner, a new path cache
-        e = fresh.explain(domain, system, [parse_foil(foil, domain)])
+        fresh = PLUGINS.pipeline("itags", "cemrs")  # a new planner, a new path cache
+        e = fresh.explain(domain, system, [parse_question(foil, domain)])
         answers.append((e.text, json.dumps(e.details["nearest"], sort_keys=True)))
     assert answers[0] == answers[1]
 
 
 def test_nearest_false_and_the_paper_style_leave_it_out_of_the_text() -> None:
     domain = scenario("sar-1")
-    foil = [parse_foil("D3: dumptruck1 => ambulance1", domain)]
+    foil = [parse_question("D3: dumptruck1 => ambulance1", domain)]
     off = pipeline.explain(domain, plan(domain), foil, PLUGINS.explainer("cemrs", {"nearest": "false"}), "cemrs",
                            context())
     assert off.details["nearest"] is None and "nearest" not in off.text
@@ -162,14 +162,14 @@ def test_a_robot_that_cannot_reach_its_task_is_dropped_by_motion(foil: str, drop
                                                                  team: list[str] | None) -> None:
     domain = Domain.model_validate(COURTYARD)
     system = PLANNER.complete(domain, Allocation({"tin": ["g3"], "tout": ["g1"]}, domain))
-    e = pipeline.explain(domain, system, [parse_foil(foil, domain)], PLUGINS.explainer("cemrs"), "cemrs", context())
+    e = pipeline.explain(domain, system, [parse_question(foil, domain)], PLUGINS.explainer("cemrs"), "cemrs", context())
     n = nearest(e)
     assert n["found"] and [d["reason"] for d in n["dropped"]] == dropped
     if team is not None:
         assert n["allocation"]["tin"] == team
     if dropped:
         assert "  g1 cannot reach tin: the map has no route from (10, 10) to (75, 75)." in e.text.splitlines()
-        assert (f'No feasible plan keeps your question "{parse_foil(foil, domain).question()}", for the reason '
+        assert (f'No feasible plan keeps your question "{parse_question(foil, domain).question()}", for the reason '
                 "above.") in e.text.splitlines()
     else:
         assert "g1" not in n["allocation"]["tout"]
@@ -180,8 +180,8 @@ def test_a_robot_that_cannot_reach_its_task_is_dropped_by_motion(foil: str, drop
 def test_the_search_stops_at_its_budget_and_says_so() -> None:
     domain = scenario("sar-1")
     system = plan(domain)
-    questions = [parse_foil("D3: dumptruck1 => ambulance1", domain)]
-    application = apply_foils(domain, system.alloc(domain), questions, task_order(system))
+    questions = [parse_question("D3: dumptruck1 => ambulance1", domain)]
+    application = apply_foil(domain, system.alloc(domain), questions, task_order(system))
     stopped = nearest_foil(domain, system, questions, application, PLANNER, budget=0)
     assert stopped.solution is None and not stopped.exact
     assert stopped.reason == "no feasible allocation was found within the search budget"

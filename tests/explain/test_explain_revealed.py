@@ -7,11 +7,11 @@ import re
 
 import pytest
 
-from cemrs_core.entries import Entry, parse_entry, value_of
-from cemrs_core.foil import Instead, Order, Why, WhyNot
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.solution import task_order
+from cemrs_core.app.manager import Plugins
+from cemrs_core.model.entries import Entry, parse_entry, value_of
+from cemrs_core.model.questions import Instead, Order, Why, WhyNot
+from cemrs_core.model.solution import task_order
+from cemrs_core.scenarios.loader import load_scenario
 
 VECTOR = re.compile(r"\b([A-Za-z][A-Za-z0-9_-]*)\(\[([^\]]*)\]\)")
 SPEED = re.compile(r"\b([A-Za-z][A-Za-z0-9_-]*)\((\d+(?:\.\d+)?)m/s\)")
@@ -89,7 +89,7 @@ def owner(entry: str) -> str:
 @pytest.mark.parametrize("style", ["detailed", "paper"])
 def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explainer, style):
     domain = load_scenario(scenario)
-    session = plugins.session("itags", explainer, explainer_options={"style": style})
+    session = plugins.pipeline("itags", explainer, explainer_options={"style": style})
     system = session.plan(domain)
     checked = 0
     for questions in foils(domain, system):
@@ -121,7 +121,7 @@ def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explai
 
 def test_cemrs_reveals_the_speeds_behind_a_slower_coalition(plugins):
     domain = load_scenario("sar-1")
-    session = plugins.session("itags", "cemrs")
+    session = plugins.pipeline("itags", "cemrs")
     e = session.explain(domain, session.plan(domain), [WhyNot(robot="dumptruck1", task="D1")])
     declared = {r.entry: r.value for r in e.revealed}
     assert declared["robot_types.dumptruck.speed"] == 4.0 and declared["robot_types.firetruck.speed"] == 7.0

@@ -10,10 +10,10 @@ import pytest
 from conftest import SlowPlanner
 from explain_support import PLANNER, context, plan, scenario
 
-from cemrs_core import pipeline
-from cemrs_core.errors import CemrsError
-from cemrs_core.explanation import Explanation
-from cemrs_core.foil import parse_foil
+from cemrs_core.app import pipeline
+from cemrs_core.base.errors import CemrsError
+from cemrs_core.model.explanation import Explanation
+from cemrs_core.model.questions import parse_question
 from cemrs_core.plugin.protocols import ExplainContext
 from cemrs_explain.explainer import CemrsExplainer
 from cemrs_explain.timelimit import TIME_LIMIT
@@ -32,7 +32,7 @@ def slow_context(quick: int) -> ExplainContext:
 
 def answer(foil: str, quick: int, limit: float = LIMIT) -> Explanation:
     domain = scenario("sar-1")
-    return pipeline.explain(domain, plan(domain), [parse_foil(foil, domain)], CemrsExplainer(time_limit=limit),
+    return pipeline.explain(domain, plan(domain), [parse_question(foil, domain)], CemrsExplainer(time_limit=limit),
                             "cemrs", slow_context(quick))
 
 
@@ -66,7 +66,7 @@ def test_within_the_limit_the_answer_is_the_same_as_with_no_limit_to_speak_of() 
     domain = scenario("sar-1")
     s = plan(domain)
     for foil in ["D3: dumptruck1 => ambulance1", "firetruck1 -> H1", "C1 < H1"]:
-        q = [parse_foil(foil, domain)]
+        q = [parse_question(foil, domain)]
         a, b = (pipeline.explain(domain, s, q, CemrsExplainer(time_limit=t), "cemrs", context())
                 for t in (TIME_LIMIT, 86_400))
         a.stats.clear()

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from cemrs_core.explanation import Factor
-from cemrs_core.loader import load_scenario
+from cemrs_core.model.explanation import Factor
 from cemrs_core.plugin import TraitDeficit
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_explain.views import capability_view, infeasibility_views, slowest, type_groups
 
 DOMAIN = load_scenario("sar-1")

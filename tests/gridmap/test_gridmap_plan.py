@@ -14,7 +14,7 @@ import numpy as np
 import yaml
 from gridmap_files import write_map
 
-from cemrs_core.loader import load_scenario
+from cemrs_core.scenarios.loader import load_scenario
 
 Cli = Callable[..., subprocess.CompletedProcess[str]]
 

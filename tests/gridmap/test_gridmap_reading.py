@@ -9,8 +9,8 @@ import pytest
 from gridmap_files import PEERS, wall_pixels, write_map, write_pgm
 from PIL import Image
 
-from cemrs_core.errors import ScenarioError
-from cemrs_core.gridmap import load_grid, read_image
+from cemrs_core.base.errors import ScenarioError
+from cemrs_core.space.grid import load_grid, read_image
 
 
 def test_row_zero_is_the_top_of_the_map(tmp_path: Path) -> None:

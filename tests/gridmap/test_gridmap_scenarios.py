@@ -10,9 +10,9 @@ import pytest
 import yaml
 from gridmap_files import wall_pixels, write_map
 
-from cemrs_core.domain import Domain
-from cemrs_core.errors import ScenarioError
-from cemrs_core.loader import load_scenario, save_scenario, scenario_data
+from cemrs_core.base.errors import ScenarioError
+from cemrs_core.model.domain import Domain
+from cemrs_core.scenarios.loader import load_scenario, save_scenario, scenario_data
 
 SCENARIO: dict[str, Any] = {
     "format": 1,

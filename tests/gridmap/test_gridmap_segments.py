@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 from gridmap_files import wall_pixels, write_map
 
-from cemrs_core.geometry import segment_hits_polygon
-from cemrs_core.gridmap import OccupancyGrid, load_grid
+from cemrs_core.space.geometry import segment_hits_polygon
+from cemrs_core.space.grid import OccupancyGrid, load_grid
 
 
 def test_a_segment_through_the_wall_is_blocked_and_one_below_it_is_not(tmp_path: Path) -> None:

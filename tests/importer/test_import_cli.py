@@ -13,7 +13,7 @@ import pytest
 import yaml
 from import_problems import fresh_problem, peers_or_skip, write_problem
 
-from cemrs_core.loader import load_scenario
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_itags.fileimport.importer import import_itags
 
 Cli = Callable[..., subprocess.CompletedProcess[str]]

@@ -11,7 +11,7 @@ from typing import Any
 import pytest
 from import_problems import fresh_problem, write_problem
 
-from cemrs_core.errors import ScenarioError
+from cemrs_core.base.errors import ScenarioError
 from cemrs_itags.fileimport.importer import import_itags
 
 

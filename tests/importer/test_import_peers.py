@@ -6,10 +6,10 @@ from __future__ import annotations
 import pytest
 from import_problems import peers_or_skip
 
-from cemrs_core.domain import Domain
-from cemrs_core.errors import ScenarioError
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.sources import open_scenario
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.sources import open_scenario
+from cemrs_core.base.errors import ScenarioError
+from cemrs_core.model.domain import Domain
 from cemrs_itags import plugin as itags_plugin
 from cemrs_itags.fileimport import readers
 from cemrs_itags.fileimport.importer import accepts, import_itags

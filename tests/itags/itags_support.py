@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from cemrs_core import Domain
+from cemrs_core.plugin import Domain
 from cemrs_itags.motion.planner import MotionPlanner
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.tables import Tables, build_tables

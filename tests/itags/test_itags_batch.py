@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from itags_support import tables_of
 
-from cemrs_core.generate import sar_problem
+from cemrs_core.scenarios.generate import sar_problem
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.scheduling import batch as batch_module
 from cemrs_itags.scheduling.batch import BatchScheduler

@@ -36,8 +36,8 @@ def test_planner_options_come_from_the_command_line(cli: Cli) -> None:
 
 SCRIPT = """
 import json, sys
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import load_scenario
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner
 options = ItagsOptions(roadmap_milestones=150)

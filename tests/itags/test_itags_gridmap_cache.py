@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from cemrs_core import Domain
+from cemrs_core.plugin import Domain
 from cemrs_core.testing import check_solution
 from cemrs_itags.motion.planner import map_fingerprint
 from cemrs_itags.motion.reach import FreeSpaceComponents

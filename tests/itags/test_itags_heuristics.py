@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from itags_support import domain, tables_of
 
-from cemrs_core import Allocation
+from cemrs_core.plugin import Allocation
 from cemrs_itags.planner import ItagsPlanner
 from cemrs_itags.search.heuristics import apr, lambda_best, lambda_worst, nsq, tetaq
 

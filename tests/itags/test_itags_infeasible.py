@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 from itags_support import domain
 
-from cemrs_core import Allocation, EmptyCoalition, PrecedenceViolation, TraitDeficit
-from cemrs_core.loader import load_scenario
+from cemrs_core.plugin import Allocation, EmptyCoalition, PrecedenceViolation, TraitDeficit
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_itags.planner import ItagsPlanner
 
 TYPES = {"truck": {"speed": 2, "traits": {"cap": 10}}, "crane": {"speed": 1, "traits": {"arm": 1}}}

@@ -7,8 +7,8 @@ import math
 import pytest
 from itags_support import domain
 
-from cemrs_core import Allocation, NoMotionPlan
-from cemrs_core.generate import sar_problem
+from cemrs_core.plugin import Allocation, NoMotionPlan
+from cemrs_core.scenarios.generate import sar_problem
 from cemrs_core.testing import check_solution
 from cemrs_itags.motion.planner import MotionPlanner
 from cemrs_itags.options import ItagsOptions

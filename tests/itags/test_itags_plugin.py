@@ -10,9 +10,9 @@ import pytest
 from itags_support import tables_of
 from pydantic import ValidationError
 
-from cemrs_core import Allocation, PlannerSpec
-from cemrs_core.generate import sar_problem
-from cemrs_core.loader import load_scenario
+from cemrs_core.plugin import Allocation, PlannerSpec
+from cemrs_core.scenarios.generate import sar_problem
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import assert_planner, check_planner, check_solution
 from cemrs_itags import plugin
 from cemrs_itags.options import ItagsOptions

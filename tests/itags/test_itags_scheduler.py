@@ -9,7 +9,7 @@ import random
 import pytest
 from itags_support import domain, tables_of
 
-from cemrs_core.generate import sar_problem
+from cemrs_core.scenarios.generate import sar_problem
 from cemrs_core.testing import check_solution
 from cemrs_itags.options import ItagsOptions
 from cemrs_itags.planner import ItagsPlanner

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from itags_support import domain
 
-from cemrs_core import Allocation
+from cemrs_core.plugin import Allocation
 from cemrs_core.testing import check_solution
 from cemrs_itags.planner import ItagsPlanner
 

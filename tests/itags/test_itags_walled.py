@@ -6,8 +6,8 @@ from typing import Any
 
 import pytest
 
-from cemrs_core import Domain, EmptyCoalition, NoMotionPlan
-from cemrs_core.loader import load_scenario
+from cemrs_core.plugin import Domain, EmptyCoalition, NoMotionPlan
+from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import check_solution
 from cemrs_itags.motion.planner import MotionPlanner
 from cemrs_itags.options import ItagsOptions

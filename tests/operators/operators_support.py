@@ -8,9 +8,10 @@ from __future__ import annotations
 from functools import cache
 from typing import Any
 
-from cemrs_core.plugin import Domain, Entry, Truth, load_scenario, value_of, with_value
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.session import Session
+from cemrs_core.app import Truth
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.plugin import Domain, Entry, load_scenario, value_of, with_value
 
 # The dump truck "has no forklift": S then sends a fire truck along to D3 (large debris).
 NO_FORKLIFT = Entry("trait", "dumptruck", "forklift")
@@ -26,8 +27,8 @@ def plugins() -> Plugins:
 
 
 @cache
-def session(explainer: str) -> Session:
-    return plugins().session("itags", explainer)
+def session(explainer: str) -> Pipeline:
+    return plugins().pipeline("itags", explainer)
 
 
 def sar1() -> Domain:

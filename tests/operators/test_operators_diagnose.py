@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from operators_support import MORE_CAPACITY, NO_FORKLIFT, THREE, corrupt, plugins, sar1, session
 
-from cemrs_core.plugin import Consult, Sight, changes_plan, run_operator
+from cemrs_core.app import changes_plan, run_operator
+from cemrs_core.plugin import Consult, Sight
 
 
 def test_with_cmaoe_a_quiet_answer_is_followed_by_a_diagnosis_that_finds_the_trait() -> None:

@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 from operators_support import MORE_CAPACITY, NO_FORKLIFT, THREE, corrupt, foils_per_plan, plugins, sar1, session
 
-from cemrs_core.plugin import OptionError, Truth, run_operator
+from cemrs_core.app import Truth, run_operator
+from cemrs_core.plugin import OptionError
 from cemrs_operators import Expectant, ExpectantOptions
 
 

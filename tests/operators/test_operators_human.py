@@ -7,7 +7,8 @@ from typing import Any
 import pytest
 from operators_support import NO_FORKLIFT, THREE, corrupt, plugins, session
 
-from cemrs_core.plugin import OptionError, RunResult, run_operator
+from cemrs_core.app import RunResult, run_operator
+from cemrs_core.plugin import OptionError
 from cemrs_operators import Human, HumanOptions
 
 

@@ -8,8 +8,8 @@ import warnings
 import click
 from study_support import cemrs, error_line
 
+from cemrs_core.app import Plugins, load_with_truth
 from cemrs_core.cli.main import make_cli
-from cemrs_core.plugin import Plugins, load_with_truth
 
 
 def test_a_small_study_writes_runs_csv_and_the_report_and_resumes(tmp_path, capsys):

@@ -8,15 +8,8 @@ import pytest
 import yaml
 from study_support import cemrs, error_line
 
-from cemrs_core.plugin import (
-    all_entries,
-    binary_traits,
-    differences,
-    load_scenario,
-    load_with_truth,
-    save_scenario,
-    value_of,
-)
+from cemrs_core.app import load_with_truth
+from cemrs_core.plugin import all_entries, binary_traits, differences, load_scenario, save_scenario, value_of
 from cemrs_study.corrupt import FACTORS, STUDY_ERRORS, candidates, inject
 
 

@@ -7,7 +7,8 @@ import shutil
 import pytest
 
 import cemrs_study.runner as runner
-from cemrs_core.plugin import COLUMNS, CemrsError, Plugins, RunRow, load_scenario, run_operator
+from cemrs_core.app import COLUMNS, Plugins, RunRow, run_operator
+from cemrs_core.plugin import CemrsError, load_scenario
 from cemrs_study.corrupt import STUDY_ERRORS, corrupted
 from cemrs_study.runner import CSV_COLUMNS, RunSpec, read_rows, run_many, run_one, study_specs
 
@@ -36,7 +37,7 @@ def test_run_one_scores_the_run_as_the_harness_does_and_again_the_same_with_warm
         ("sar-5", "5", "cemrs", "expectant", 3, 0.1)
     plugins = Plugins.load()
     domain, truth = corrupted("sar-5", (0, 5, 0), 3)
-    result = run_operator(plugins.session("itags", "cemrs"), plugins.operator("expectant", seed=3), domain, truth)
+    result = run_operator(plugins.pipeline("itags", "cemrs"), plugins.operator("expectant", seed=3), domain, truth)
     assert row == RunRow.of(result.score, scenario="sar-5", kind="5", explainer="cemrs", operator="expectant",
                             seed=3, threshold=0.1, foils=result.foils, words=result.words, critical=result.critical)
     assert row.foils >= 1 and row.TRE is not None and row.TRE < 100  # the operator fixed something

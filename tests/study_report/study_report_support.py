@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import pytest
 
+from cemrs_core.app import RunRow
 from cemrs_core.cli.main import main
-from cemrs_core.plugin import RunRow
 
 
 def row(explainer: str, seed: int, *, robot: int = 0, task: int = 0, speed: int = 0,
@@ -19,7 +19,7 @@ def row(explainer: str, seed: int, *, robot: int = 0, task: int = 0, speed: int 
         idp: int = 1, ida: int = 1, foils: int = 3, scenario: str = "sar-1", kind: str = "mixed",
         operator: str = "expectant", threshold: float = 0.1, words: float | None = 40.0,
         critical: float | None = 2.0, error: str = "") -> RunRow:
-    """A RunRow as cemrs_core.metrics would score it: ``left`` is still-wrong robot, task, speed errors."""
+    """A RunRow as cemrs_core.app.scoring would score it: ``left`` is still-wrong robot, task, speed errors."""
     counts = (robot, task, speed)
     pct = [None if n == 0 else 100.0 * k / n for n, k in zip(counts, left, strict=True)]
     fixed = sum(counts) - sum(left)

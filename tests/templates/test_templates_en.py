@@ -39,7 +39,7 @@ def test_a_pack_without_the_explainers_template_is_named(plugin_site) -> None:
     env = plugin_site("cemrs-bare", {
         "cemrs_bare/__init__.py": "",
         "cemrs_bare/plugin.py": """
-            from cemrs_core import TemplatePackSpec, hookimpl
+            from cemrs_core.plugin import TemplatePackSpec, hookimpl
 
             @hookimpl
             def cemrs_template_packs():
@@ -122,8 +122,8 @@ def test_cemrs_plan_aligns_its_columns_however_long_a_team(tiny, tmp_path) -> No
 
 
 def test_marked_values_split_into_segments_whose_texts_are_the_text() -> None:
-    from cemrs_core.explanation import Segment
-    from cemrs_core.render import d, render_segments, split_marked
+    from cemrs_core.model.explanation import Segment
+    from cemrs_core.plugin.templates import d, render_segments, split_marked
 
     marked = f"D1 needs {d('tasks.D1.requires.capacity', 'capacity 1150')} and {d('x', d('inner', 'an arm'))}."
     text, segments = split_marked(marked + "\ue001 stray")

@@ -1,4 +1,4 @@
-"""``cemrs_core.verify``: a correct explanation verifies, a tampered one is caught.
+"""``cemrs_core.app.verify``: a correct explanation verifies, a tampered one is caught.
 
 Each answer is made by the real planner and the built-in explainers; the tampering is what
 a buggy explainer or template would do: a number in the text changed, a claim that D, S
@@ -12,24 +12,24 @@ from functools import lru_cache
 
 import pytest
 
-from cemrs_core import pipeline
-from cemrs_core.domain import Domain
-from cemrs_core.errors import PluginError
-from cemrs_core.explanation import Claim, Explanation
-from cemrs_core.foil import parse_foil
-from cemrs_core.loader import load_scenario
-from cemrs_core.plugin.manager import Plugins
-from cemrs_core.plugin.session import Session
-from cemrs_core.solution import Solution
-from cemrs_core.verify import formats, verify
+from cemrs_core.app import pipeline
+from cemrs_core.app.manager import Plugins
+from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.app.verify import formats, verify
+from cemrs_core.base.errors import PluginError
+from cemrs_core.model.domain import Domain
+from cemrs_core.model.explanation import Claim, Explanation
+from cemrs_core.model.questions import parse_question
+from cemrs_core.model.solution import Solution
+from cemrs_core.scenarios.loader import load_scenario
 
 PLUGINS = Plugins.load()
 
 
 @lru_cache(maxsize=4)
-def session(explainer: str, style: str = "detailed") -> Session:
+def session(explainer: str, style: str = "detailed") -> Pipeline:
     options = {"style": style} if explainer == "cemrs" else {}
-    return PLUGINS.session("itags", explainer, explainer_options=options)
+    return PLUGINS.pipeline("itags", explainer, explainer_options=options)
 
 
 @lru_cache(maxsize=2)
@@ -40,7 +40,7 @@ def sar1() -> tuple[Domain, Solution]:
 
 def answer(explainer: str, *foils: str, style: str = "detailed") -> Explanation:
     domain, system = sar1()
-    return session(explainer, style).explain(domain, system, [parse_foil(f, domain) for f in foils])
+    return session(explainer, style).explain(domain, system, [parse_question(f, domain) for f in foils])
 
 
 def check(e: Explanation, threshold: float | None = 0.1) -> list[str]:
@@ -155,7 +155,7 @@ def test_cemrs_verify_makes_the_pipeline_refuse_an_answer_that_does_not_verify(m
     domain, system = sar1()
     work = session("cemrs")
     assert work.context is not None
-    questions = [parse_foil("dumptruck1 -> D1", domain)]
+    questions = [parse_question("dumptruck1 -> D1", domain)]
     monkeypatch.setenv("CEMRS_VERIFY", "tampering")
     with pytest.raises(PluginError, match=r"explainer 'tampering' states what D, S and S' do not give .*"
                                           r"the text shows \d+\.\d and no claim states it"):

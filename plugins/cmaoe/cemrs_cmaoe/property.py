@@ -7,7 +7,7 @@ P is read from the same questions CE-MRS takes:
 - ``instead(t, r1 -> r2)`` asks for A'[t, r1] = 0 and A'[t, r2] = 1;
 - ``order(first, second)`` asks for ``first`` to finish before ``second`` starts.
 
-Questions are read in order, as ``cemrs_core.foil.apply_foils`` reads them, so a later
+Questions are read in order, as ``cemrs_core.model.questions.apply_foil`` reads them, so a later
 question about the same entry replaces an earlier one; the direct application of P to
 A is then exactly the foil allocation A' of CE-MRS. Every entry a question touches is
 *fixed*; the others are *free* for CMAoE to change.
@@ -30,7 +30,7 @@ from cemrs_core.plugin import (
     Solution,
     Why,
     WhyNot,
-    apply_foils,
+    apply_foil,
     find_cycle,
     task_order,
 )
@@ -107,7 +107,7 @@ def property_of(
     do t, a robot replaced by itself, an order of a task before itself.
     """
     alloc = system.alloc(domain)
-    application = apply_foils(domain, alloc, questions, task_order(system, EPS))  # checks names first
+    application = apply_foil(domain, alloc, questions, task_order(system, EPS))  # checks names first
     fixed: dict[tuple[str, str], int] = {}
     orders: list[tuple[str, str]] = []
     for q in questions:

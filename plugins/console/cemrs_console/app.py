@@ -17,7 +17,8 @@ from cemrs_console.api import repair, sandbox, sessions, study
 from cemrs_console.config import ConsoleConfig
 from cemrs_console.errors import ConsoleError, one_line
 from cemrs_console.services import Console
-from cemrs_core.plugin import CemrsError, Plugins
+from cemrs_core.app import Plugins
+from cemrs_core.plugin import CemrsError
 
 log = logging.getLogger("cemrs")
 

@@ -18,7 +18,8 @@ from typing import Any
 import click
 
 from cemrs_console.config import Choices, ConsoleConfig, default_db
-from cemrs_core.plugin import CemrsError, Plugins, global_options
+from cemrs_core.app import Plugins, global_options
+from cemrs_core.plugin import CemrsError
 
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1", "[::1]")
 
@@ -56,7 +57,7 @@ def build_config(ctx: click.Context, scenario: str | None, db: Path | None, host
     if _given(ctx, values, "format_") == "json":
         raise CemrsError("serve: --format json is not supported; the console's JSON API is at /api (see /docs)")
     if scenario is not None:
-        from cemrs_core.plugin import load_with_truth
+        from cemrs_core.app import load_with_truth
 
         load_with_truth(scenario)  # a scenario that does not load is one line now, not on the page
     folder = Path(scenario).resolve().parent if scenario is not None and Path(scenario).is_file() else Path.cwd()

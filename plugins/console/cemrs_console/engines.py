@@ -16,18 +16,16 @@ from typing import Any, Protocol
 
 from cemrs_console.config import Choices, ConsoleConfig
 from cemrs_console.revisions import domain_key
+from cemrs_core.app import Diagnosis, Plugins, diagnose
 from cemrs_core.plugin import (
     CemrsError,
-    Diagnosis,
     Domain,
     ExplainContext,
     Explanation,
     Planner,
-    Plugins,
     Question,
     Segment,
     Solution,
-    diagnose,
     render_segments,
 )
 
@@ -36,7 +34,7 @@ PLANS = 64  # system solutions kept, by planner, seed and D
 
 
 class Engine(Protocol):
-    """What ``Plugins.session`` returns, as far as the console uses it."""
+    """What ``Plugins.pipeline`` returns, as far as the console uses it."""
 
     context: ExplainContext | None
     planner: Planner
@@ -56,7 +54,7 @@ class Engines:
         self.plugins = plugins
         self.config = config
         self.lock = threading.RLock()
-        self._warm: OrderedDict[Choices, Any] = OrderedDict()  # what Plugins.session made (an Engine)
+        self._warm: OrderedDict[Choices, Any] = OrderedDict()  # what Plugins.pipeline made (an Engine)
         self._plans: OrderedDict[tuple[str, int, str], Solution] = OrderedDict()
 
     def installed(self) -> dict[str, list[str]]:
@@ -76,7 +74,7 @@ class Engines:
                 self._warm.move_to_end(choices)
                 return found
             c = self.config
-            made = self.plugins.session(
+            made = self.plugins.pipeline(
                 choices.planner, choices.explainer, planner_options=c.planner_options,
                 explainer_options=c.explainer_options, comparator=c.comparator, filter=c.filter,
                 templates=choices.templates, template_dir=c.template_dir, threshold=choices.threshold,

@@ -20,19 +20,13 @@ from typing import Any
 import yaml
 
 from cemrs_console.config import ConsoleConfig
+from cemrs_core.app import Plugins, Truth, builtin_names, is_format_1, load_with_truth, open_scenario, parse_truth
 from cemrs_core.plugin import (
     CemrsError,
     Domain,
-    Plugins,
     ScenarioError,
-    Truth,
-    builtin_names,
-    is_format_1,
     load_scenario,
-    load_with_truth,
-    open_scenario,
     parse_scenario,
-    parse_truth,
     save_scenario,
     scenario_yaml,
 )

@@ -12,7 +12,8 @@ from cemrs_console.scenarios import Scenarios, restore
 from cemrs_console.store import Store
 from cemrs_console.views import state
 from cemrs_console.workspace import Workspace
-from cemrs_core.plugin import CemrsError, Plugins, parse_foil
+from cemrs_core.app import Plugins
+from cemrs_core.plugin import CemrsError, parse_question
 
 FALLBACK_SCENARIO = "sar-1"
 
@@ -93,7 +94,7 @@ class Console:
                 task = loaded.domain.tasks[0].name
                 outside = [r.name for r in loaded.domain.robots if r.name not in system.allocation[task]]
                 if outside:
-                    foil = parse_foil(f"{outside[0]} -> {task}", loaded.domain)
+                    foil = parse_question(f"{outside[0]} -> {task}", loaded.domain)
                     self.engines.explain(choices, loaded.domain, system, [foil])
         except CemrsError:
             pass  # a scenario or plugin that fails here fails again, with its message, on the page

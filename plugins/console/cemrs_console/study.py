@@ -1,7 +1,7 @@
 """Study mode's numbers: one ``RunRow`` per finished session, scored by the core's ``score``.
 
 The row is the one ``cemrs study`` writes for a simulated operator, computed the same way
-(``cemrs_core.metrics``), so a study with people goes through the same report and plots:
+(``cemrs_core.app.scoring``), so a study with people goes through the same report and plots:
 
 - IDP is the first answer to "Does this plan look correct?" against whether D equals D*;
   IDA the last answer against whether the final D equals D*;
@@ -24,7 +24,8 @@ from pathlib import Path
 
 from cemrs_console.config import STUDY_OPERATOR
 from cemrs_console.workspace import Workspace
-from cemrs_core.plugin import COLUMNS, CemrsError, RunRow, builtin_names, changes_plan, differences, score
+from cemrs_core.app import COLUMNS, RunRow, builtin_names, changes_plan, score
+from cemrs_core.plugin import CemrsError, differences
 
 CSV_COLUMNS = (*COLUMNS, "planner", "budget")
 NO_BUDGET = 0

@@ -16,7 +16,8 @@ from typing import Any
 import yaml
 
 from cemrs_console.errors import one_line
-from cemrs_core.plugin import CemrsError, Plugins
+from cemrs_core.app import Plugins
+from cemrs_core.plugin import CemrsError
 
 ENGLISH = "en"
 TEMPLATE = "console_labels"

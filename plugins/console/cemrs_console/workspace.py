@@ -17,20 +17,16 @@ from cemrs_console.errors import Conflict, ConsoleError, NotFound, one_line
 from cemrs_console.revisions import EditMade, Kept, Revisions, solution_id
 from cemrs_console.scenarios import Scenarios
 from cemrs_console.store import Event, SessionRow, Store
+from cemrs_core.app import RepairMade, Truth, diagnosis_json, explain_json, plan_json
 from cemrs_core.plugin import (
     CemrsError,
     Domain,
     Explanation,
     FoilError,
     Question,
-    RepairMade,
     Solution,
-    Truth,
-    diagnosis_json,
-    explain_json,
     parse_entry,
-    parse_foil,
-    plan_json,
+    parse_question,
     short_form,
     value_of,
     with_value,
@@ -181,7 +177,7 @@ class Workspace:
     # --- foils --------------------------------------------------------------------
     def parse(self, text: str) -> Question:
         try:
-            return parse_foil(text, self.domain)
+            return parse_question(text, self.domain)
         except FoilError as exc:
             raise ConsoleError(one_line(exc)) from None
 

@@ -28,6 +28,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
+from cemrs_core.app import Plugins
 from cemrs_core.plugin import (
     Allocation,
     Domain,
@@ -35,7 +36,6 @@ from cemrs_core.plugin import (
     PathsTimeout,
     Planner,
     PluginError,
-    Plugins,
     SearchLimit,
     ShortestPaths,
     Solution,

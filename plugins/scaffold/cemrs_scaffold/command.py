@@ -8,7 +8,8 @@ from typing import Any
 
 import click
 
-from cemrs_core.plugin import CemrsError, global_options
+from cemrs_core.app import global_options
+from cemrs_core.plugin import CemrsError
 from cemrs_scaffold.generate import KINDS, check_directory, check_name, write
 
 

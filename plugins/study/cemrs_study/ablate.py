@@ -27,7 +27,8 @@ from typing import Any
 
 import click
 
-from cemrs_core.plugin import CemrsError, Plugins, RunRow, global_options, write_atomic
+from cemrs_core.app import Plugins, RunRow, global_options
+from cemrs_core.plugin import CemrsError, write_atomic
 from cemrs_study import runner
 from cemrs_study.cliutil import drop_params, group_value, output_folder
 from cemrs_study.commands import UNSUPPORTED, file_specs

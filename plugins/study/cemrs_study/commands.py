@@ -16,7 +16,8 @@ from typing import Any
 
 import click
 
-from cemrs_core.plugin import CemrsError, Plugins, global_options, load_with_truth, parse_ref
+from cemrs_core.app import Plugins, global_options, load_with_truth, parse_ref
+from cemrs_core.plugin import CemrsError
 from cemrs_study.cliutil import drop_params, group_value, output_folder
 from cemrs_study.report import write_report
 from cemrs_study.runner import RunSpec, run_many, study_specs

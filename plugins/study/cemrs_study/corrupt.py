@@ -23,15 +23,13 @@ from typing import Any
 
 import click
 
+from cemrs_core.app import Truth, global_options, load_with_truth
 from cemrs_core.plugin import (
     CemrsError,
     Domain,
     Entry,
-    Truth,
     all_entries,
     binary_traits,
-    global_options,
-    load_with_truth,
     save_scenario,
     scenario_yaml,
     value_of,

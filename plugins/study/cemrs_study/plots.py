@@ -21,7 +21,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-from cemrs_core.plugin import RunRow  # noqa: E402
+from cemrs_core.app import RunRow  # noqa: E402
 from cemrs_study.summary import Key, injected, values  # noqa: E402
 
 PNG_METADATA: dict[str, str | None] = {"Software": None}

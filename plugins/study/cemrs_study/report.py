@@ -12,7 +12,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from cemrs_core.plugin import RunRow, write_atomic
+from cemrs_core.app import RunRow
+from cemrs_core.plugin import write_atomic
 from cemrs_study.summary import KINDS, METRIC_WORDS, PAPER, groups, summarise
 
 # A kind of error is "mostly unfixed" by an explainer when more than this share of it remains.

@@ -8,7 +8,7 @@ row is in the CSV are not run again (failed ones are), and the final CSV is rewr
 sorted by spec, so the same specs give the same bytes whatever the finishing order or
 the number of workers.
 
-The CSV has the columns ``COLUMNS`` of ``cemrs_core.metrics`` plus ``planner`` and
+The CSV has the columns ``COLUMNS`` of ``cemrs_core.app.scoring`` plus ``planner`` and
 ``budget``, which a ``RunRow`` does not hold but a spec needs to be told apart on resume.
 """
 
@@ -26,7 +26,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from cemrs_core.plugin import COLUMNS, CemrsError, Plugins, RunRow, Truth, load_with_truth, parse_ref, run_operator
+from cemrs_core.app import COLUMNS, Plugins, RunRow, Truth, load_with_truth, parse_ref, run_operator
+from cemrs_core.plugin import CemrsError
 from cemrs_study.corrupt import STUDY_ERRORS, corrupted, study_base
 from cemrs_study.progress import RunProgress
 
@@ -87,7 +88,7 @@ def _plugins() -> Plugins:
 @functools.cache
 def _session(planner: str, explainer: str, threshold: float) -> Any:
     name, options = parse_ref(explainer, "explainer")  # "cemrs:style=paper": an explainer with options
-    return _plugins().session(planner, name, explainer_options=options, threshold=threshold)
+    return _plugins().pipeline(planner, name, explainer_options=options, threshold=threshold)
 
 
 def operator_of(ref: str, seed: int) -> Any:

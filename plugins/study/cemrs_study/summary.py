@@ -1,6 +1,6 @@
 """The numbers of a study: per explainer x operator x Z, and Wilcoxon tests between explainers.
 
-Every number is computed from ``RunRow``s as ``cemrs_core.metrics`` defines them. Runs whose
+Every number is computed from ``RunRow``s as ``cemrs_core.app.scoring`` defines them. Runs whose
 ``error`` is set are counted as failed and left out of every other number. Floats are rounded
 to 6 significant digits, so the same rows give the same ``summary.json`` bytes.
 """
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from itertools import combinations
 from typing import Any
 
-from cemrs_core.plugin import RunRow
+from cemrs_core.app import RunRow
 
 # (metric, RunRow count field, words): the paper's three remaining-error percentages.
 KINDS: tuple[tuple[str, str, str], ...] = (

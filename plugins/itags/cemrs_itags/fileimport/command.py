@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from cemrs_core.plugin import global_options
+from cemrs_core.app import global_options
 from cemrs_itags.fileimport.readers import SPEC
 
 

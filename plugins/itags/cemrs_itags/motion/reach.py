@@ -39,7 +39,7 @@ EIGHT = np.ones((3, 3), dtype=int)
 
 
 class Grid(Protocol):
-    """The part of ``cemrs_core.gridmap.OccupancyGrid`` read here."""
+    """The part of ``cemrs_core.space.grid.OccupancyGrid`` read here."""
 
     occupied: np.ndarray
     height: int

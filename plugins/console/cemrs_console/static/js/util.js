@@ -91,7 +91,7 @@ export async function api(method, path, body) {
 }
 
 // --- questions ------------------------------------------------------------------------
-// The short syntax parse_foil reads, and the question in words, for a question built by clicking.
+// The short syntax parse_question reads, and the question in words, for a question built by clicking.
 export function questionText(q) {
   if (q.kind === "why_not") return t("question.why_not", q);
   if (q.kind === "why") return t("question.why", q);
