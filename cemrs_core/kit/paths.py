@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from cemrs_core.kit.deadline import check_deadline
-from cemrs_core.kit.polyline import XY, PathPlan
+from cemrs_core.kit.polyline import XY, PathPlan, shortcut
 from cemrs_core.kit.visibility import PolygonPaths
 from cemrs_core.space.grid import OccupancyGrid
 from cemrs_core.space.maps import Map
@@ -57,22 +57,6 @@ def map_fingerprint(world: Map) -> str:
 
 def _point(p: Sequence[float]) -> XY:
     return (float(p[0]), float(p[1]))
-
-
-def _shortcut(points: Sequence[XY], world: Map) -> list[XY]:
-    """From each kept vertex, jump to the farthest later vertex in straight sight.
-
-    Each jump replaces a free sub-polyline by a free chord, so the result is free and,
-    by the triangle inequality, never longer."""
-    out = [points[0]]
-    i = 0
-    while i < len(points) - 1:
-        j = len(points) - 1
-        while j > i + 1 and not world.segment_free(points[i], points[j]):
-            j -= 1
-        out.append(points[j])
-        i = j
-    return out
 
 
 @dataclass
@@ -139,7 +123,7 @@ class _Grid:
         while cells[-1] != source:
             cells.append(int(pred[cells[-1]]))
         centres = [grid.centre(k // w, k % w) for k in reversed(cells)]
-        return PathPlan.through(_shortcut([a, *centres, b], world))
+        return PathPlan.through(shortcut([a, *centres, b], world.segment_free))
 
 
 @dataclass

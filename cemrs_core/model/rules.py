@@ -5,7 +5,9 @@
   planner, explainer and check);
 - **precedence**: the task network T must be a DAG; an asked order (first, second)
   contradicted by T and the other orders is a ``PrecedenceViolation``;
-- **empty coalitions**: a task with no robot is an ``EmptyCoalition``.
+- **empty coalitions**: a task with no robot is an ``EmptyCoalition``;
+- **repairs of coverage**: ``compositions`` shares k added robots among the uncovered tasks,
+  the levels of the searches for the closest covering allocation (CMAoE, the nearest plan).
 
 Planners, explainers, the output check and the domain model all call these functions,
 so a rule cannot drift between them.
@@ -13,7 +15,7 @@ so a rule cannot drift between them.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -90,6 +92,22 @@ def unmeetable(domain: Domain) -> list[tuple[str, str, float, float]]:
     return [(t.name, trait, float(domain.Y[m, u]), float(total[u]))
             for m, t in enumerate(domain.tasks) for u, trait in enumerate(domain.traits)
             if domain.Y[m, u] > total[u] + EPS]
+
+
+def compositions(total: int, caps: Sequence[int]) -> Iterator[tuple[int, ...]]:
+    """Every way to write ``total`` as parts 1 <= part_i <= caps[i], lexicographically: the
+    ways to add ``total`` robots to tasks that have caps[i] candidates each, one at least."""
+    if not caps:
+        if total == 0:
+            yield ()
+        return
+    rest_max = sum(caps[1:])
+    for first in range(1, caps[0] + 1):
+        rest = total - first
+        if rest < len(caps) - 1 or rest > rest_max:
+            continue  # the later tasks cannot take what is left: no composition starts so
+        for tail in compositions(rest, caps[1:]):
+            yield (first, *tail)
 
 
 def precedence_causes(

@@ -7,7 +7,7 @@ seconds, distances in metres). Causes of infeasibility live in ``cemrs_core.mode
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypedDict
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -16,6 +16,28 @@ from cemrs_core.model.causes import Cause
 from cemrs_core.model.domain import Domain
 
 XY = tuple[float, float]
+
+
+class PlanStats(TypedDict, total=False):
+    """``Solution.stats``: what the planner measured, in the order it measured it (the JSON's).
+
+    The keys here are the ones read back, by cemrs or by another plugin. A planner's own
+    counters go in a TypedDict of its own that extends this one (``class
+    ItagsStats(PlanStats, total=False)``), so that a misspelt key is a type error. Every
+    ``*_seconds`` key is left out with ``--no-timings``."""
+
+    plan_seconds: float  # the whole call, as the planner measured it (cemrs measures it otherwise)
+    check_seconds: float  # cemrs checking S against the timing semantics
+    time_limit_reached: bool  # the wall clock, not the input alone, shaped the answer
+    search_limit: str  # the planner's own limit that stopped its search ("time", "nodes", ...)
+    search_limit_value: float  # that limit's value
+    schedule_optimal: bool  # the schedule of the allocation is proven optimal (CMAoE reads it)
+
+
+if TYPE_CHECKING:
+    _Stats = PlanStats
+else:  # a plain dict to pydantic, which would validate a TypedDict's keys into its own order
+    _Stats = dict[str, Any]
 
 
 class Allocation:
@@ -139,7 +161,7 @@ class Solution(_Out):
     ``allocation`` maps each task to its coalition; ``tasks`` holds each task's times and
     own motion, ``robots`` each robot's route and legs. ``causes`` (JSON key
     ``infeasibility``) lists why the solution is infeasible, empty when it is feasible;
-    ``stats`` is what the planner measured, left out of ``to_json()``.
+    ``stats`` is what the planner measured (``PlanStats``), left out of ``to_json()``.
     """
 
     feasible: bool
@@ -150,7 +172,7 @@ class Solution(_Out):
     # JSON key "infeasibility" (the stable contract); in code, the list of causes.
     causes: list[Cause] = Field(default_factory=list, alias="infeasibility")
     # How the planner got here (seconds, node counts); printed beside, not inside, the solution.
-    stats: dict[str, Any] = Field(default_factory=dict, exclude=True)
+    stats: _Stats = Field(default_factory=PlanStats, exclude=True)
 
     def alloc(self, domain: Domain) -> Allocation:
         return Allocation(self.allocation, domain)

@@ -13,7 +13,7 @@ from cmaoe_support import brute_force, real_planner, uncovering_instead
 
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import property_of
-from cemrs_cmaoe.search import closest_solution, compositions
+from cemrs_cmaoe.search import closest_solution
 from cemrs_core.model.domain import Domain
 from cemrs_core.model.questions import Instead, Order, Why, WhyNot
 from cemrs_core.plugin import Allocation, NoMotionPlan, Solution
@@ -29,13 +29,6 @@ def planner():
 def sar1(planner):
     domain = load_scenario("sar-1")
     return domain, planner.plan(domain)
-
-
-def test_compositions_enumerate_every_split():
-    assert list(compositions(3, [2, 2])) == [(1, 2), (2, 1)]
-    assert list(compositions(2, [3])) == [(2,)]
-    assert list(compositions(1, [1, 1])) == []
-    assert list(compositions(0, [])) == [()]
 
 
 @pytest.mark.parametrize("questions", [

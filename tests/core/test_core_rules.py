@@ -1,4 +1,5 @@
-"""The domain rules of the core: coverage and precedence causes (every cause, no repeats)."""
+"""The domain rules of the core: coverage and precedence causes (every cause, no repeats), and the
+ways to share added robots among uncovered tasks."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ from cemrs_core.plugin import (
     NoMotionPlan,
     PrecedenceViolation,
     TraitDeficit,
+    compositions,
     coverage_causes,
     covers,
     find_cycle,
@@ -103,3 +105,12 @@ def test_the_domain_model_uses_the_same_cycle_rule(tiny) -> None:
     tiny["precedence"] = [["A", "B"], ["B", "A"]]
     with pytest.raises(ScenarioError, match="cycle A -> B -> A"):
         parse_scenario(tiny, "tiny.yaml")
+
+
+def test_compositions_enumerate_every_split_once_in_order() -> None:
+    assert list(compositions(3, [2, 2])) == [(1, 2), (2, 1)]
+    assert list(compositions(2, [3])) == [(2,)]
+    assert list(compositions(1, [1, 1])) == []  # every task gets one robot at least
+    assert list(compositions(0, [])) == [()]
+    assert list(compositions(4, [3, 1, 2])) == [(1, 1, 2), (2, 1, 1)]
+    assert list(compositions(7, [3, 1, 2])) == []  # more than the candidates can take

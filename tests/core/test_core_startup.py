@@ -45,7 +45,7 @@ def test_options_and_planning_load_what_they_use() -> None:
     assert "pydantic" in loaded("plugins", "--options")  # the options models
     planning = loaded("plan", "sar-1")
     assert {"pydantic", "numpy", "ortools"} <= planning
-    assert "pandas" not in planning  # CP-SAT's pandas helpers are never called (cpsat.py)
+    assert "pandas" not in planning  # CP-SAT's pandas helpers are never called (kit/cpsat.py)
 
 
 def test_the_quick_scenario_listing_agrees_with_the_loaded_scenarios() -> None:
@@ -98,7 +98,7 @@ def test_a_deferred_module_used_inside_its_block_is_the_real_one_at_once() -> No
 
 def test_cp_sat_pandas_helpers_still_work_after_the_deferred_import() -> None:
     code = """
-from cemrs_itags.scheduling.cpsat import cp_model
+from cemrs_core.plugin import cp_model
 import pandas as pd
 model = cp_model.CpModel()
 xs = model.new_int_var_series("x", pd.Index(range(3)), 0, 5)
@@ -108,3 +108,24 @@ print(type(xs).__name__, solver.solve(model) == cp_model.OPTIMAL, list(solver.va
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["Series", "True", "[5,", "5,", "5]"]
+
+
+CORE_WITHOUT_CPSAT = """
+import importlib, json, pkgutil, sys
+import cemrs_core
+names = sorted(m.name for m in pkgutil.walk_packages(cemrs_core.__path__, "cemrs_core.")
+               if m.name != "cemrs_core.kit.cpsat" and not m.name.endswith(".__main__"))
+for name in names:
+    importlib.import_module(name)
+print(json.dumps([len(names), "ortools" in sys.modules]))
+import cemrs_core.plugin as door
+door.routes_of  # the door's CP-SAT names load OR-tools on first use, for the planners that declare it
+print(json.dumps("ortools" in sys.modules))
+"""
+
+
+def test_only_the_cp_sat_kit_needs_ortools_which_cemrs_core_does_not_declare() -> None:
+    out = subprocess.run([sys.executable, "-c", CORE_WITHOUT_CPSAT], capture_output=True, text=True, check=True)
+    count, loaded_ortools = json.loads(out.stdout.splitlines()[-2])
+    assert count > 50 and loaded_ortools is False  # every other module of the core, imported
+    assert json.loads(out.stdout.splitlines()[-1]) is True

@@ -1,6 +1,7 @@
 """The exact planner as a user sees it: never worse than its hint, an honest gap, foils kept,
 the same plan for the same seed, a note instead of a hint when itags is missing, and a
-time limit that holds for the whole call."""
+time limit that holds for the whole call. It is made as cemrs makes it, by the plugin
+manager (which hands it the hint planner), unless a test says otherwise."""
 
 from __future__ import annotations
 
@@ -13,16 +14,23 @@ from cemrs_core.plugin import Allocation, OptionError, TraitDeficit
 from cemrs_core.scenarios.generate import sar_problem
 from cemrs_core.scenarios.loader import load_scenario
 from cemrs_core.testing import check_solution
-from cemrs_exact import planner as exact_module
 from cemrs_exact.options import ExactOptions
 from cemrs_exact.planner import ExactPlanner
+
+PLUGINS = Plugins.load()
+
+
+def exact(seed: int = 0, **options: object) -> ExactPlanner:
+    made = PLUGINS.planner("exact", {k: str(v) for k, v in options.items()}, seed)
+    assert isinstance(made, ExactPlanner)
+    return made
 
 
 def test_on_sar_1_it_proves_its_plan_optimal_and_no_worse_than_itags() -> None:
     d = load_scenario("sar-1")
-    s = ExactPlanner().plan(d)
+    s = exact().plan(d)
     assert s.feasible and check_solution(d, s) == []
-    itags = Plugins.load().planner("itags").plan(d)
+    itags = PLUGINS.planner("itags").plan(d)
     assert s.makespan is not None and itags.makespan is not None
     assert s.makespan <= itags.makespan + 1e-6
     assert s.stats["hint"] == "itags" and s.stats["optimal"] is True
@@ -42,11 +50,18 @@ def test_alone_within_a_small_effort_the_gap_is_what_the_bound_leaves() -> None:
 
 def test_without_itags_it_starts_alone_and_says_so(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("CEMRS_DISABLE_PLUGINS", "itags")
-    monkeypatch.setattr(exact_module, "_PLUGINS", {})
     d = load_scenario("sar-2")
+    s = Plugins.load().planner("exact").plan(d)
+    assert s.feasible and check_solution(d, s) == []
+    assert s.stats["hint"].startswith("none (unknown planner 'itags'; installed: ")
+
+
+def test_made_without_the_plugin_manager_it_starts_alone_and_says_so() -> None:
+    d = load_scenario("sar-1")
     s = ExactPlanner().plan(d)
     assert s.feasible and check_solution(d, s) == []
-    assert s.stats["hint"].startswith("none (unknown planner 'itags'")
+    assert s.stats["hint"] == "none (no planner to ask: exact was not made by the plugin manager)"
+    assert "hint_makespan" not in s.stats
 
 
 def test_a_hint_of_itself_is_refused() -> None:
@@ -56,7 +71,7 @@ def test_a_hint_of_itself_is_refused() -> None:
 
 def test_complete_keeps_the_allocation_and_an_asked_order() -> None:
     d = load_scenario("sar-3")
-    planner = ExactPlanner()
+    planner = exact()
     s = planner.plan(d)
     first, second = "D2", "D1"
     foil = planner.complete(d, s.alloc(d), [(first, second)])
@@ -68,17 +83,16 @@ def test_complete_keeps_the_allocation_and_an_asked_order() -> None:
 
 def test_a_foil_team_that_cannot_cover_its_task_is_a_trait_deficit() -> None:
     d = load_scenario("sar-1")
-    s = ExactPlanner().plan(d)
+    s = exact().plan(d)
     weak = Allocation({**s.allocation, "D1": ["ambulance1"]}, d)
-    foil = ExactPlanner().complete(d, weak)
+    foil = exact().complete(d, weak)
     assert not foil.feasible
     assert any(isinstance(c, TraitDeficit) and c.task == "D1" for c in foil.causes)
 
 
 def test_the_same_seed_and_a_deterministic_budget_give_the_same_plan() -> None:
     d = load_scenario("sar-6")
-    options = ExactOptions(time_limit=600, deterministic_time=0.2)
-    a, b = ExactPlanner(options, seed=3).plan(d), ExactPlanner(options, seed=3).plan(d)
+    a, b = (exact(3, time_limit=600, deterministic_time=0.2).plan(d) for _ in range(2))
     assert json.dumps(a.to_json()) == json.dumps(b.to_json())
 
 
@@ -86,7 +100,7 @@ def test_time_limit_bounds_the_paths_of_a_huge_map_too() -> None:
     # 437 obstacles (1,748 corners), as ITAGS's test: their visibility graph alone takes
     # minutes on two cores. The limit holds for the whole call, and the cause names it.
     domain = sar_problem(50, 100, 11)
-    planner = ExactPlanner(ExactOptions(time_limit=1.0))
+    planner = exact(time_limit=1.0)
     s = planner.plan(domain)
     assert not s.feasible and [c.model_dump() for c in s.causes] == [
         {"kind": "search_limit", "what": "time", "limit": 1.0}]
@@ -107,10 +121,10 @@ def test_no_plan_from_the_solver_alone_is_an_answer_naming_the_limit_not_a_made_
 
 
 def test_a_plan_the_wall_clock_cut_says_so_and_a_proven_one_does_not() -> None:
-    cut = ExactPlanner(ExactOptions(time_limit=4, deterministic_time=1000)).plan(sar_problem(10, 20, 0))
+    cut = exact(time_limit=4, deterministic_time=1000).plan(sar_problem(10, 20, 0))
     assert cut.feasible and check_solution(sar_problem(10, 20, 0), cut) == []
     assert cut.stats["time_limit_reached"] is True and cut.stats["optimal"] is False
-    proven = ExactPlanner().plan(load_scenario("sar-1"))
+    proven = exact().plan(load_scenario("sar-1"))
     assert proven.stats["optimal"] is True and "time_limit_reached" not in proven.stats
 
 
@@ -118,4 +132,4 @@ def test_the_options_have_upper_limits() -> None:
     assert ExactOptions.model_validate({"time_limit": "86400", "resolution": "1e-6"}).time_limit == 86400
     for key, value in [("time_limit", "86401"), ("resolution", "1e-300"), ("complete_time_limit", "3601")]:
         with pytest.raises(OptionError, match=key):
-            Plugins.load().planner("exact", {key: value})
+            PLUGINS.planner("exact", {key: value})

@@ -10,6 +10,7 @@ import pytest
 from itags_support import tables_of
 from pydantic import ValidationError
 
+from cemrs_core.model.rules import unmeetable
 from cemrs_core.plugin import Allocation, PlannerSpec
 from cemrs_core.scenarios.generate import sar_problem
 from cemrs_core.scenarios.loader import load_scenario
@@ -87,7 +88,7 @@ def test_generated_problems_are_deterministic_coverable_and_in_free_space() -> N
     d = sar_problem(10, 20, seed=7)
     assert d == sar_problem(10, 20, seed=7) and d != sar_problem(10, 20, seed=8)
     assert (len(d.robots), len(d.tasks)) == (10, 20) and d.map.obstacles
-    assert d.unmeetable() == []
+    assert unmeetable(d) == []
     kinds = {t.kind for t in d.tasks}
     assert {"large_debris", "small_debris", "setup_camp", "rescue_human", "defuse_bomb"} <= kinds
     rescues = {t.name for t in d.tasks if t.kind == "rescue_human"}

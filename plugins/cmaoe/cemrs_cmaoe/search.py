@@ -32,7 +32,7 @@ there is no answer, and the search raises ``CemrsError`` naming the limit.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from itertools import product
 
@@ -42,7 +42,16 @@ from cemrs_cmaoe.coverage import Coverage
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.property import Property
 from cemrs_cmaoe.timelimit import Deadline, OutOfTime, bound
-from cemrs_core.plugin import Allocation, CemrsError, Domain, NoMotionPlan, Planner, Solution, deficits
+from cemrs_core.plugin import (
+    Allocation,
+    CemrsError,
+    Domain,
+    NoMotionPlan,
+    Planner,
+    Solution,
+    compositions,
+    deficits,
+)
 
 Pair = tuple[int, int]  # (task index, robot index)
 
@@ -67,21 +76,6 @@ class SearchResult:
     caveats: list[str] = field(default_factory=list)
     changes: list[tuple[str, str, int, int, str]] = field(default_factory=list)
     # (task, robot, in S, in S', "property" | "repair") for every entry S' changes
-
-
-def compositions(total: int, caps: Sequence[int]) -> Iterator[tuple[int, ...]]:
-    """Every way to write ``total`` as parts 1 <= part_i <= caps[i], lexicographically."""
-    if not caps:
-        if total == 0:
-            yield ()
-        return
-    rest_max = sum(caps[1:])
-    for first in range(1, caps[0] + 1):
-        rest = total - first
-        if rest < len(caps) - 1 or rest > rest_max:
-            continue
-        for tail in compositions(rest, caps[1:]):
-            yield (first, *tail)
 
 
 class _Search:

@@ -30,22 +30,18 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from cemrs_core.plugin import Domain
-from cemrs_exact.cpsat import cp_model
+from cemrs_core.plugin import Arcs, Domain, Membership, add_coverage, cp_model
 from cemrs_exact.travel import Travel
-
-Member = bool | cp_model.IntVar
-TRAIT_SCALE = 10**6
 
 
 @dataclass
 class JointModel:
     model: cp_model.CpModel
     resolution: float
-    member: list[list[Member]]  # [m][n]
+    member: list[list[Membership]]  # [m][n]
     start: list[cp_model.IntVar] = field(default_factory=list)
     duration: list[cp_model.IntVar | int] = field(default_factory=list)
-    arcs: list[dict[tuple[int, int], cp_model.IntVar]] = field(default_factory=list)  # per robot; -1: depot
+    arcs: list[Arcs] = field(default_factory=list)  # per robot; -1: depot
     makespan: cp_model.IntVar | None = None
 
     def units(self, seconds: float) -> int:
@@ -76,7 +72,7 @@ def build(domain: Domain, travel: Travel, fixed: Sequence[Sequence[int]] | None,
     """The model; ``fixed`` gives every task's coalition (None: the solver chooses them)."""
     model = cp_model.CpModel()
     if fixed is None:
-        member: list[list[Member]] = [[False] * travel.n_robots for _ in range(travel.n_tasks)]
+        member: list[list[Membership]] = [[False] * travel.n_robots for _ in range(travel.n_tasks)]
         for m in range(travel.n_tasks):
             for n in candidates(domain, travel, m):
                 member[m][n] = model.new_bool_var(f"x{m},{n}")
@@ -90,7 +86,8 @@ def build(domain: Domain, travel: Travel, fixed: Sequence[Sequence[int]] | None,
     for m in range(travel.n_tasks):
         model.add(ends[m] == jm.start[m] + jm.duration[m])
     if fixed is None:
-        _coverage(jm, domain)
+        for m, row in enumerate(jm.member):
+            add_coverage(model, row, domain.Q, domain.Y[m])
     for a, b in sorted(set(precedence)):
         model.add(jm.start[b] >= ends[a])
     before = ancestors(travel.n_tasks, precedence)
@@ -142,25 +139,14 @@ def _duration(jm: JointModel, travel: Travel, m: int, top: int) -> cp_model.IntV
     return duration
 
 
-def _coverage(jm: JointModel, domain: Domain) -> None:
-    for m, row in enumerate(jm.member):
-        free = [(n, x) for n, x in enumerate(row) if not isinstance(x, bool)]
-        jm.model.add_bool_or([x for _, x in free])  # a robot at least
-        for u in range(len(domain.traits)):
-            need = math.ceil(float(domain.Y[m, u]) * TRAIT_SCALE - 1e-6)
-            if need > 0:
-                jm.model.add(sum(round(float(domain.Q[n, u]) * TRAIT_SCALE) * x for n, x in free
-                                 if domain.Q[n, u] > 0) >= need)
-
-
 def _circuit(jm: JointModel, travel: Travel, n: int, before: Mapping[int, set[int]],
-             ends: Sequence[cp_model.IntVar]) -> dict[tuple[int, int], cp_model.IntVar]:
+             ends: Sequence[cp_model.IntVar]) -> Arcs:
     model = jm.model
     mine = [m for m in range(travel.n_tasks) if jm.member[m][n] is not False]
     if not mine:
         return {}
     node = {m: i + 1 for i, m in enumerate(mine)}
-    arcs: dict[tuple[int, int], cp_model.IntVar] = {}
+    arcs: Arcs = {}
     circuit: list[tuple[int, int, cp_model.LiteralT]] = []
     for m in mine:
         x = jm.member[m][n]
@@ -215,20 +201,3 @@ def add_hint(jm: JointModel, coalitions: Sequence[Sequence[int]], routes: Sequen
             model.add_hint(lit, arc in used)
     for m, s in enumerate(starts):
         model.add_hint(jm.start[m], jm.units(s))
-
-
-def solution_of(jm: JointModel, solver: cp_model.CpSolver) -> tuple[list[tuple[int, ...]], list[list[int]]]:
-    """(coalitions, routes) of the solver's best solution."""
-    coalitions = [tuple(n for n, x in enumerate(row) if x is True or (not isinstance(x, bool)
-                                                                       and solver.boolean_value(x)))
-                  for row in jm.member]
-    routes: list[list[int]] = []
-    for arcs in jm.arcs:
-        nxt = {a: b for (a, b), lit in arcs.items() if solver.boolean_value(lit)}
-        route: list[int] = []
-        here = nxt.get(-1, -1)
-        while here != -1:
-            route.append(here)
-            here = nxt[here]
-        routes.append(route)
-    return coalitions, routes

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from cemrs_core.plugin import DEFAULTS
+
 
 class ExactOptions(BaseModel):
     """Every knob of the exact planner. Values given as strings (from the CLI) are converted."""
@@ -16,7 +18,7 @@ class ExactOptions(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     time_limit: float = Field(
-        30.0, gt=0, le=86_400,
+        30.0, gt=0, le=DEFAULTS.max_time_limit,
         description=(
             "wall-clock seconds for the whole call, the map's shortest paths and the hint "
             "included (a foil's completion too); CP-SAT gets what they leave (a result then "

@@ -1,8 +1,9 @@
 """``ExactPlanner``: S by one CP-SAT model started from a hint plan, and S' of a given allocation.
 
-``plan`` asks the hint planner (``itags`` by default) for its plan through the plugin
-manager, times it with the core's exact paths, hands it to CP-SAT as its first solution
-and lets the solver improve it and raise its lower bound until it proves the optimum, uses
+``plan`` asks the hint planner (``itags`` by default) for its plan through the
+``PlannerMaker`` the plugin manager hands the factory (``PlannerSpec.uses_planners``),
+times it with the core's exact paths, hands it to CP-SAT as its first solution and lets
+the solver improve it and raise its lower bound until it proves the optimum, uses
 its ``deterministic_time`` or the ``time_limit`` runs out. The best plan found (the hint
 when CP-SAT finds nothing better) is timed by ``schedule_allocation`` from its allocation
 and each robot's order, so it keeps the core's timing semantics exactly; ``stats.gap`` is
@@ -21,69 +22,65 @@ of kind ``time``; with a plan in hand it is the best plan so far.
 
 from __future__ import annotations
 
-import importlib.metadata as md
 import math
-import os
 import time
 from collections.abc import Sequence
-from typing import Any
 
-from cemrs_core.app import Plugins
 from cemrs_core.plugin import (
     Allocation,
     Domain,
     OptionError,
     PathsTimeout,
-    Planner,
+    PlannerMaker,
+    PlanStats,
     PluginError,
     SearchLimit,
     ShortestPaths,
     Solution,
+    coalitions_of,
     covers,
+    cp_model,
     paths_deadline,
+    routes_of,
     schedule_allocation,
 )
-from cemrs_exact.cpsat import cp_model
-from cemrs_exact.model import JointModel, add_hint, arc_count, build, candidates, solution_of
+from cemrs_exact.model import JointModel, add_hint, arc_count, build, candidates
 from cemrs_exact.options import ExactOptions
 from cemrs_exact.travel import Travel, travel_of
 
-_PLUGINS: dict[tuple[str, ...], Plugins] = {}  # per set of disabled entry points, loaded once
 BUILD_SECONDS_PER_ARC = 40e-6  # building the joint model, per robot-task arc (development machine)
 
 
-def _planner(name: str, seed: int) -> Planner:
-    """Planner ``name`` from the plugin manager: first with only the entry point of that
-    name loaded (importing every plugin costs seconds), else with every one the user has
-    not disabled. Raises ``PluginError`` when none provides it."""
-    off = [n.strip() for n in os.environ.get("CEMRS_DISABLE_PLUGINS", "").split(",") if n.strip()]
-    others = [ep.name for ep in md.entry_points(group="cemrs") if ep.name != name]
-    try:
-        return _loaded(sorted({*off, *others})).planner(name, seed=seed)
-    except PluginError:
-        return _loaded(sorted(set(off))).planner(name, seed=seed)
+class ExactStats(PlanStats, total=False):
+    """The exact planner's ``stats`` (docs/planner-exact.md), beside the core's keys."""
 
-
-def _loaded(disable: list[str]) -> Plugins:
-    key = tuple(disable)
-    if key not in _PLUGINS:
-        _PLUGINS[key] = Plugins.load(disable=disable)
-    return _PLUGINS[key]
+    hint: str  # the hint planner, or "none (why)"
+    hint_seconds: float
+    hint_makespan: float  # the hint timed on the core's paths
+    solver_status: str  # CP-SAT's, lower case
+    deterministic_time_used: float
+    lower_bound: float  # seconds: the lesser of CP-SAT's bound and the makespan
+    gap: float  # 1 - lower_bound / makespan
+    optimal: bool  # CP-SAT proved its model's optimum
 
 
 class ExactPlanner:
     """The joint CP-SAT model, anytime; the same options and seed give the same plan as long
-    as ``deterministic_time`` (not ``time_limit``) stops the solver."""
+    as ``deterministic_time`` (not ``time_limit``) stops the solver. ``planners`` makes the
+    hint planner (the plugin manager's, when it makes this one); without it CP-SAT starts
+    alone and ``stats.hint`` says why."""
 
-    def __init__(self, options: ExactOptions | None = None, seed: int = 0) -> None:
+    def __init__(self, options: ExactOptions | None = None, seed: int = 0, *,
+                 planners: PlannerMaker | None = None) -> None:
         self.options = options if options is not None else ExactOptions()
         self.seed = seed
+        self.planners = planners
 
     def plan(self, domain: Domain) -> Solution:
         clock = time.perf_counter()
         opts = self.options
         deadline = clock + opts.time_limit
-        stats: dict[str, Any] = {}
+        stats: ExactStats = {}
         team = Allocation({t.name: [r.name for r in domain.robots] for t in domain.tasks}, domain)
         try:  # time_limit bounds the whole call: the paths of a huge map and the hint too
             with paths_deadline(deadline):
@@ -112,7 +109,7 @@ class ExactPlanner:
             return self._none_found(domain, stats, clock)
         return _done(best, stats, clock)
 
-    def _none_found(self, domain: Domain, stats: dict[str, Any], clock: float) -> Solution:
+    def _none_found(self, domain: Domain, stats: ExactStats, clock: float) -> Solution:
         """No plan from CP-SAT alone: infeasible, with the limit that stopped it as the cause."""
         budget = self.options.deterministic_time
         if stats.get("deterministic_time_used", 0.0) >= budget:
@@ -128,7 +125,7 @@ class ExactPlanner:
         clock = time.perf_counter()
         deadline = clock + self.options.time_limit
         asked = list(orders or [])
-        stats: dict[str, Any] = {}
+        stats: ExactStats = {}
         try:
             with paths_deadline(deadline):
                 paths = ShortestPaths(domain.map)
@@ -149,7 +146,7 @@ class ExactPlanner:
         best = self._solve(domain, jm, paths, asked, listed, self.options.complete_deterministic_time, wall, stats)
         return _done(best or listed, stats, clock)
 
-    def _hint(self, domain: Domain, paths: ShortestPaths, stats: dict[str, Any],
+    def _hint(self, domain: Domain, paths: ShortestPaths, stats: ExactStats,
               seconds: float) -> Solution | None:
         """The hint planner's plan within ``seconds``, timed on the exact paths (None: no hint)."""
         name = self.options.hint.strip().lower()
@@ -161,8 +158,11 @@ class ExactPlanner:
         if seconds <= 0:
             stats["hint"] = "none (no time left)"
             return None
+        if self.planners is None:
+            stats["hint"] = "none (no planner to ask: exact was not made by the plugin manager)"
+            return None
         try:
-            planner = _planner(name, self.seed)
+            planner = self.planners(name, self.seed)
         except PluginError as exc:  # not installed (or disabled): CP-SAT starts alone
             stats["hint"] = f"none ({' '.join(str(exc).split())})"
             return None
@@ -179,7 +179,7 @@ class ExactPlanner:
             stats["hint_makespan"] = timed.makespan
         return timed if timed.feasible else None
 
-    def _out_of_time(self, domain: Domain, stats: dict[str, Any], clock: float,
+    def _out_of_time(self, domain: Domain, stats: ExactStats, clock: float,
                      asked: Allocation | None = None, what: str = "time", limit: float | None = None) -> Solution:
         """No plan: a limit (by default the time limit, which the paths and the hint took)
         stopped the call first; a completion keeps the allocation it was asked for."""
@@ -189,7 +189,7 @@ class ExactPlanner:
         return _done(out, _limited(stats, limit, what), clock)
 
     def _solve(self, domain: Domain, jm: JointModel, paths: ShortestPaths, orders: Sequence[tuple[str, str]],
-               fallback: Solution | None, deterministic: float, wall: float, stats: dict[str, Any]
+               fallback: Solution | None, deterministic: float, wall: float, stats: ExactStats
                ) -> Solution | None:
         """The better of ``fallback`` and CP-SAT's best plan, timed exactly; the bound in stats."""
         solver = cp_model.CpSolver()
@@ -208,7 +208,7 @@ class ExactPlanner:
             stats["time_limit_reached"] = True  # the wall clock, not the effort bound, stopped it
         best = fallback
         if status in (cp_model.OPTIMAL, cp_model.FEASIBLE):
-            coalitions, routes = solution_of(jm, solver)
+            coalitions, routes = coalitions_of(jm.member, solver), routes_of(jm.arcs, solver)
             allocation = Allocation({t.name: [domain.robots[n].name for n in coalitions[m]]
                                      for m, t in enumerate(domain.tasks)}, domain)
             named = {r.name: [domain.tasks[m].name for m in routes[n]] for n, r in enumerate(domain.robots)}
@@ -245,15 +245,15 @@ def _horizon(travel: Travel) -> float:
     return total
 
 
-def _limited(stats: dict[str, Any], limit: float, what: str = "time") -> dict[str, Any]:
+def _limited(stats: ExactStats, limit: float, what: str = "time") -> ExactStats:
     """The stats of a call a limit stopped (by default the time limit), as ITAGS words them."""
-    stats.update(search_limit=what, search_limit_value=limit)
+    stats.update({"search_limit": what, "search_limit_value": limit})
     if what == "time":
         stats["time_limit_reached"] = True
     return stats
 
 
-def _done(solution: Solution, stats: dict[str, Any], clock: float) -> Solution:
+def _done(solution: Solution, stats: ExactStats, clock: float) -> Solution:
     solution.stats.update(stats)
     solution.stats["plan_seconds"] = time.perf_counter() - clock
     return solution

@@ -4,18 +4,16 @@ from __future__ import annotations
 
 from typing import Any
 
-from cemrs_core.plugin import PlannerSpec, hookimpl
+from cemrs_core.plugin import PlannerMaker, PlannerSpec, hookimpl
 
 __all__ = ["cemrs_planners"]
 
 
-def _make(options: Any, seed: int) -> Any:
-    from cemrs_exact.options import ExactOptions
+def _make(options: Any, seed: int, planners: PlannerMaker) -> Any:
     from cemrs_exact.planner import ExactPlanner  # OR-tools loads only when planning
 
-    if not isinstance(options, ExactOptions):
-        options = ExactOptions.model_validate(options or {})
-    return ExactPlanner(options, seed)
+    # options: an ExactOptions, validated by the plugin manager
+    return ExactPlanner(options, seed, planners=planners)
 
 
 @hookimpl
@@ -28,4 +26,5 @@ def cemrs_planners() -> list[PlannerSpec]:
         ),
         factory=_make,
         options="cemrs_exact.options:ExactOptions",
+        uses_planners=True,  # its hint, the itags plan by default
     )]

@@ -1,4 +1,4 @@
-"""The nearest feasible foil: when A' is infeasible, the closest feasible allocation that
+"""The nearest feasible plan: when A' is infeasible, the closest feasible allocation that
 keeps what the questions asked, so an infeasible question still teaches something.
 
 Among the allocations X the planner's ``complete`` schedules feasibly, it minimises, in
@@ -43,6 +43,7 @@ from cemrs_core.plugin import (
     Solution,
     Why,
     WhyNot,
+    compositions,
     covers,
     find_cycle,
     precedence_causes,
@@ -68,7 +69,7 @@ class Dropped:
 
 @dataclass
 class Nearest:
-    """The nearest feasible foil (``solution`` None when there is none, with ``reason``)."""
+    """The nearest feasible plan (``solution`` None when there is none, with ``reason``)."""
 
     solution: Solution | None
     added: list[tuple[str, str]] = field(default_factory=list)  # (task, robot) A' lacks
@@ -85,10 +86,10 @@ class Nearest:
         return len(self.added) + len(self.removed)
 
 
-def nearest_foil(domain: Domain, system: Solution, questions: Sequence[Question],
+def nearest_plan(domain: Domain, system: Solution, questions: Sequence[Question],
                  application: FoilApplication, planner: Planner, budget: int = BUDGET,
                  deadline: Deadline | None = None) -> Nearest:
-    """The nearest feasible foil to A' (see the module docstring)."""
+    """The nearest feasible plan to A' (see the module docstring)."""
     return _Search(domain, system, questions, application, planner, budget, deadline).run()
 
 
@@ -105,17 +106,6 @@ def keep_orders(domain: Domain, orders: Sequence[tuple[str, str]]) -> list[int]:
             if find_cycle([*domain.precedence, *(orders[i] for i in subset)]) is None:
                 return list(subset)
     return []
-
-
-def compositions(total: int, caps: Sequence[int]) -> Iterator[tuple[int, ...]]:
-    """Every way to write ``total`` as parts 1 <= part_i <= caps[i], lexicographically."""
-    if not caps:
-        if total == 0:
-            yield ()
-        return
-    for first in range(1, min(caps[0], total) + 1):
-        for rest in compositions(total - first, caps[1:]):
-            yield (first, *rest)
 
 
 class _Restart(Exception):

@@ -3,13 +3,28 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
 
-from cemrs_core.plugin import Allocation, Cause, Leg, RobotPlan, SearchLimit, Solution, TaskPlan
+from cemrs_core.plugin import Allocation, Cause, Leg, PlanStats, RobotPlan, SearchLimit, Solution, TaskPlan
 from cemrs_itags.motion.paths import MotionPlan
 from cemrs_itags.motion.planner import Mobility
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.tables import Tables
+
+
+class ItagsStats(PlanStats, total=False):
+    """ITAGS' ``stats`` (docs/planner-itags.md, "What stats holds"), beside the core's keys."""
+
+    motion_queries: int  # distinct motion queries the domain needed
+    motion_cache_hits: int  # of those, already in the process cache
+    nodes_expanded: int
+    nodes_generated: int
+    scheduler_calls: int  # list schedules in the search plus exact schedules
+    improve_evaluations: int  # allocations the improvement phase scheduled, over all chains
+    improve_polishes: int  # exact re-schedules of its incumbents
+    searched_makespan: float  # what the search alone reached, before improving
+    improve_chains: int  # with more than one chain
+    improve_best_chain: int  # the chain whose plan won
+    schedule_gap: float  # only when the exact scheduler stopped before proving optimality
 
 
 def _plan(tables: Tables, mobility: Mobility, a: tuple[float, float], b: tuple[float, float]) -> MotionPlan:
@@ -19,7 +34,7 @@ def _plan(tables: Tables, mobility: Mobility, a: tuple[float, float], b: tuple[f
 
 
 def feasible_solution(
-    tables: Tables, coalitions: Sequence[Sequence[int]], sched: Schedule, stats: dict[str, Any]
+    tables: Tables, coalitions: Sequence[Sequence[int]], sched: Schedule, stats: ItagsStats
 ) -> Solution:
     domain = tables.domain
     tasks: dict[str, TaskPlan] = {}
@@ -47,7 +62,7 @@ def feasible_solution(
 
 def infeasible_solution(
     tables: Tables, coalitions: Sequence[Sequence[int]], causes: Sequence[Cause],
-    stats: dict[str, Any],
+    stats: ItagsStats,
 ) -> Solution:
     if not causes:  # no cause in the problem: the planner's own limit stopped it; say which
         causes = [SearchLimit(what=str(stats.get("search_limit") or "search"),

@@ -17,7 +17,7 @@ from cemrs_core.plugin import (
     paths_deadline,
     precedence_causes,
 )
-from cemrs_itags.build import feasible_solution, infeasible_solution
+from cemrs_itags.build import ItagsStats, feasible_solution, infeasible_solution
 from cemrs_itags.feasibility import motion_causes, team_causes, transfer_causes
 from cemrs_itags.motion.planner import MotionPlanner
 from cemrs_itags.options import ItagsOptions
@@ -64,12 +64,12 @@ class ItagsPlanner:
         finally:
             chains.cancel()
 
-    def _searched(self, tables: Tables, search: AllocationSearch, chains: Chains, stats: dict[str, Any],
+    def _searched(self, tables: Tables, search: AllocationSearch, chains: Chains, stats: ItagsStats,
                   clock: float) -> Solution:
         empty: list[tuple[int, ...]] = [() for _ in range(tables.n_tasks)]
         result = search.run()
-        stats.update(nodes_expanded=result.nodes_expanded, nodes_generated=result.nodes_generated,
-                     scheduler_calls=result.scheduler_calls)
+        stats.update({"nodes_expanded": result.nodes_expanded, "nodes_generated": result.nodes_generated,
+                      "scheduler_calls": result.scheduler_calls})
         if result.limit is not None:
             stats["search_limit"] = result.limit
             stats["search_limit_value"] = {"time": self.options.time_limit, "nodes": self.options.node_budget}.get(
@@ -84,7 +84,7 @@ class ItagsPlanner:
         return self._scheduled(tables, coalitions, tables.precedence, stats, clock, hint)
 
     @staticmethod
-    def _improved(chains: Chains, coalitions: Coalitions, stats: dict[str, Any]
+    def _improved(chains: Chains, coalitions: Coalitions, stats: ItagsStats
                   ) -> tuple[Coalitions, Schedule | None]:
         """The improvement phase, ``improve_chains`` chains of it side by side
         (``search/chains.py``): the shortest plan wins, ties to the lower chain."""
@@ -92,14 +92,15 @@ class ItagsPlanner:
         best = min(range(len(done)), key=lambda i: (done[i].after, i))
         evaluations = sum(d.evaluations for d in done)
         polishes = sum(d.polishes for d in done)
-        stats.update(improve_evaluations=evaluations, improve_polishes=polishes, searched_makespan=done[0].before)
+        stats.update({"improve_evaluations": evaluations, "improve_polishes": polishes,
+                      "searched_makespan": done[0].before})
         if len(done) > 1:
-            stats.update(improve_chains=len(done), improve_best_chain=best)
+            stats.update({"improve_chains": len(done), "improve_best_chain": best})
         stats["scheduler_calls"] += evaluations + polishes
         return done[best].coalitions, done[best].schedule
 
     def _canonical(self, tables: Tables, search: AllocationSearch, coalitions: Any, hint: Schedule | None,
-                   stats: dict[str, Any]) -> tuple[Any, Schedule | None]:
+                   stats: ItagsStats) -> tuple[Any, Schedule | None]:
         """Same-type swaps to the plan of least flow (``search/canonical.py``), kept when its
         exact schedule is no longer than the plan's."""
         fixed, evaluations = canonical(tables, search.filler, coalitions)
@@ -143,7 +144,7 @@ class ItagsPlanner:
         return self._scheduled(tables, coalitions, precedence, stats, clock)
 
     # --- shared steps ---------------------------------------------------------------
-    def _tables(self, domain: Domain) -> tuple[Tables, dict[str, Any]]:
+    def _tables(self, domain: Domain) -> tuple[Tables, ItagsStats]:
         motion = MotionPlanner(domain.map, self.seed, self.options)
         tables = build_tables(domain, motion)
         return tables, {"motion_queries": motion.queries, "motion_cache_hits": motion.cache_hits,
@@ -154,7 +155,7 @@ class ItagsPlanner:
         tables: Tables,
         coalitions: Sequence[Sequence[int]],
         precedence: Sequence[tuple[int, int]],
-        stats: dict[str, Any],
+        stats: ItagsStats,
         clock: float,
         hint: Schedule | None = None,
     ) -> Solution:
@@ -175,7 +176,7 @@ class ItagsPlanner:
                         causes=[SearchLimit(what="time", limit=self.options.time_limit)], stats=stats)
 
     @staticmethod
-    def _done(stats: dict[str, Any], clock: float) -> dict[str, Any]:
+    def _done(stats: ItagsStats, clock: float) -> ItagsStats:
         stats["plan_seconds"] = time.perf_counter() - clock
         if out_of_time():  # time, not the input alone, decided this plan
             stats["time_limit_reached"] = True

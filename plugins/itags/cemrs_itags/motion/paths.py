@@ -1,5 +1,6 @@
-"""Motion plans as polylines, a deterministic way to pull a free polyline tight, the map
-protocol and seed derivation (nothing here imports OMPL)."""
+"""Motion plans as polylines, a deterministic way to pull a free polyline tight (the core's
+straight ``shortcut`` and a pull towards each chord), the map protocol and seed derivation
+(nothing here imports OMPL)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,8 @@ import struct
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
+
+from cemrs_core.plugin import shortcut
 
 XY = tuple[float, float]
 SegmentFree = Callable[[XY, XY], bool]
@@ -87,19 +90,6 @@ def tighten(points: Sequence[XY], segment_free: SegmentFree, rounds: int = 3, st
         if not moved:
             break
     return pts
-
-
-def shortcut(points: Sequence[XY], segment_free: SegmentFree) -> list[XY]:
-    """From each kept vertex, jump to the farthest later vertex in straight sight."""
-    out = [points[0]]
-    i = 0
-    while i < len(points) - 1:
-        j = len(points) - 1
-        while j > i + 1 and not segment_free(points[i], points[j]):
-            j -= 1
-        out.append(points[j])
-        i = j
-    return out
 
 
 def _lerp(a: XY, b: XY, t: float) -> XY:

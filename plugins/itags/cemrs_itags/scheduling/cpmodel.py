@@ -16,13 +16,10 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from cemrs_core.plugin import time_left
-from cemrs_itags.scheduling.cpsat import cp_model
+from cemrs_core.plugin import Arcs, Membership, cp_model, time_left
 from cemrs_itags.scheduling.timing import Schedule
 from cemrs_itags.tables import Tables
 
-Membership = bool | cp_model.IntVar
-TRAIT_SCALE = 10**6  # traits and requirements become integers of 1e-6
 LEAN_TASKS = 12  # schedules of problems this small are solved lean (``solver_for``): 4x7 and 6x12 measured
 
 
@@ -33,7 +30,7 @@ class ScheduleModel:
     start: list[cp_model.IntVar]
     duration: list[cp_model.IntVar | int]
     member: list[list[Membership]]
-    arcs: list[dict[tuple[int, int], cp_model.IntVar]] = field(default_factory=list)  # -1: depot
+    arcs: list[Arcs] = field(default_factory=list)  # per robot; -1: depot
     makespan: cp_model.IntVar | None = None
 
     def units(self, seconds: float) -> int:
@@ -109,12 +106,12 @@ def _as_lit(model: cp_model.CpModel, x: Membership) -> cp_model.IntVar:
     return x
 
 
-def _robot_circuit(sm: ScheduleModel, tables: Tables, n: int) -> dict[tuple[int, int], cp_model.IntVar]:
+def _robot_circuit(sm: ScheduleModel, tables: Tables, n: int) -> Arcs:
     model = sm.model
     tasks = [m for m in range(tables.n_tasks) if sm.member[m][n] is not False]
     if not tasks:
         return {}
-    arcs: dict[tuple[int, int], cp_model.IntVar] = {}
+    arcs: Arcs = {}
     circuit: list[tuple[int, int, cp_model.LiteralT]] = []
     node = {m: i + 1 for i, m in enumerate(tasks)}
     for m in tasks:
@@ -151,20 +148,6 @@ def _robot_circuit(sm: ScheduleModel, tables: Tables, n: int) -> dict[tuple[int,
                 model.add_implication(idle, x.Not())
     model.add_circuit(circuit)
     return arcs
-
-
-def routes_of(sm: ScheduleModel, solver: cp_model.CpSolver) -> list[list[int]]:
-    """Each robot's tasks in the order of its circuit in the solver's solution."""
-    routes: list[list[int]] = []
-    for arcs in sm.arcs:
-        nxt = {a: b for (a, b), lit in arcs.items() if solver.boolean_value(lit)}
-        route: list[int] = []
-        here = nxt.get(-1, -1)
-        while here != -1:
-            route.append(here)
-            here = nxt[here]
-        routes.append(route)
-    return routes
 
 
 def add_schedule_hint(sm: ScheduleModel, schedule: Schedule) -> None:

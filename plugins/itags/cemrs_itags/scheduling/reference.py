@@ -9,19 +9,11 @@ bound on the optimum).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
+from cemrs_core.plugin import Membership, add_coverage, coalitions_of, cp_model, routes_of
 from cemrs_itags.options import ItagsOptions
-from cemrs_itags.scheduling.cpmodel import (
-    TRAIT_SCALE,
-    Membership,
-    add_schedule_hint,
-    build_model,
-    routes_of,
-    solver_for,
-)
-from cemrs_itags.scheduling.cpsat import cp_model
+from cemrs_itags.scheduling.cpmodel import add_schedule_hint, build_model, solver_for
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
 from cemrs_itags.search.heuristics import lambda_worst
 from cemrs_itags.tables import Tables
@@ -50,16 +42,8 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
     ]
     sm = build_model(tables, member, tables.precedence, options.scheduler_resolution,
                      lambda_worst(tables), model)
-    q, y = tables.domain.Q, tables.domain.Y
     for m, row in enumerate(member):
-        model.add_bool_or([x for x in row if not isinstance(x, bool)])  # a robot at least
-        for u in range(len(tables.domain.traits)):
-            need = int(math.ceil(y[m, u] * TRAIT_SCALE - 1e-6))
-            if need <= 0:
-                continue
-            terms = [int(round(q[n, u] * TRAIT_SCALE)) * x for n, x in enumerate(row)
-                     if not isinstance(x, bool) and q[n, u] > 0]
-            model.add(sum(terms) >= need)
+        add_coverage(model, row, tables.domain.Q, tables.domain.Y[m])
     if hint is not None:
         for m, row in enumerate(member):
             for n, x in enumerate(row):
@@ -71,8 +55,6 @@ def optimum(tables: Tables, options: ItagsOptions, deterministic_seconds: float,
     bound = solver.best_objective_bound * sm.resolution
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         return Reference(None, None, False, bound)
-    coalitions = [tuple(n for n, x in enumerate(row)
-                        if not isinstance(x, bool) and solver.boolean_value(x))
-                  for row in member]
-    sched = forward_pass(tables, coalitions, routes_of(sm, solver), tables.precedence)
+    coalitions = coalitions_of(member, solver)  # every membership is free here, or False
+    sched = forward_pass(tables, coalitions, routes_of(sm.arcs, solver), tables.precedence)
     return Reference(coalitions, sched, status == cp_model.OPTIMAL, bound)

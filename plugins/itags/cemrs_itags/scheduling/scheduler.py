@@ -13,9 +13,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from cemrs_core.plugin import cp_model, routes_of
 from cemrs_itags.options import ItagsOptions
-from cemrs_itags.scheduling.cpmodel import LEAN_TASKS, add_schedule_hint, build_model, routes_of, solver_for
-from cemrs_itags.scheduling.cpsat import cp_model
+from cemrs_itags.scheduling.cpmodel import LEAN_TASKS, add_schedule_hint, build_model, solver_for
 from cemrs_itags.scheduling.listsched import Precedence, fast_schedule
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
 from cemrs_itags.search.heuristics import lambda_worst
@@ -60,7 +60,7 @@ def schedule(
         if status == cp_model.INFEASIBLE or hinted is None:
             return ExactSchedule(None, status == cp_model.INFEASIBLE, 0.0, spent)
         return ExactSchedule(hinted, False, _gap(sm.units(hinted.makespan), bound), spent)
-    best = forward_pass(tables, coalitions, routes_of(sm, solver), precedence)
+    best = forward_pass(tables, coalitions, routes_of(sm.arcs, solver), precedence)
     if best is None or (hinted is not None and hinted.makespan < best.makespan):
         best = hinted
     if status == cp_model.OPTIMAL:

@@ -16,19 +16,12 @@ time spent on descents and order descents gives shorter plans (issue 13's measur
 
 from __future__ import annotations
 
-import math
 from collections.abc import Collection
 from dataclasses import dataclass
 
+from cemrs_core.plugin import Membership, add_coverage, coalitions_of, cp_model, routes_of
 from cemrs_itags.options import ItagsOptions
-from cemrs_itags.scheduling.cpmodel import (
-    TRAIT_SCALE,
-    Membership,
-    add_schedule_hint,
-    build_model,
-    routes_of,
-    solver_for,
-)
+from cemrs_itags.scheduling.cpmodel import add_schedule_hint, build_model, solver_for
 from cemrs_itags.scheduling.timing import Schedule, forward_pass
 from cemrs_itags.tables import Tables
 
@@ -47,8 +40,6 @@ class Repair:
 def repair(tables: Tables, options: ItagsOptions, plan: Coalitions, incumbent: Schedule,
            free: Collection[int], deterministic_seconds: float, seed: int) -> Repair:
     """The best plan CP-SAT finds with the coalitions of ``free`` chosen anew."""
-    from cemrs_itags.scheduling.cpsat import cp_model
-
     model = cp_model.CpModel()
     q, y = tables.domain.Q, tables.domain.Y
     member: list[list[Membership]] = []
@@ -61,13 +52,7 @@ def repair(tables: Tables, options: ItagsOptions, plan: Coalitions, incumbent: S
                        and (not need.any() or bool((q[n][need] > 0).any())) else False
                        for n in range(tables.n_robots)])
     for m in free:
-        chosen = [x for x in member[m] if not isinstance(x, bool)]
-        model.add_bool_or(chosen)  # a robot at least
-        for u in range(len(tables.domain.traits)):
-            need_u = int(math.ceil(y[m, u] * TRAIT_SCALE - 1e-6))
-            if need_u > 0:
-                model.add(sum(int(round(q[n, u] * TRAIT_SCALE)) * x for n, x in enumerate(member[m])
-                              if not isinstance(x, bool) and q[n, u] > 0) >= need_u)
+        add_coverage(model, member[m], q, y[m])
         for n, x in enumerate(member[m]):
             if not isinstance(x, bool):
                 model.add_hint(x, n in plan[m])
@@ -80,10 +65,8 @@ def repair(tables: Tables, options: ItagsOptions, plan: Coalitions, incumbent: S
     whole = len(set(free)) == tables.n_tasks and status in (cp_model.OPTIMAL, cp_model.INFEASIBLE)
     if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
         return Repair(plan, None, spent, arcs, whole)
-    found = tuple(tuple(n for n, x in enumerate(row) if x is True or (not isinstance(x, bool)
-                                                                    and solver.boolean_value(x)))
-                  for row in member)
-    timed = forward_pass(tables, found, routes_of(sm, solver), tables.precedence)
+    found = tuple(coalitions_of(member, solver))
+    timed = forward_pass(tables, found, routes_of(sm.arcs, solver), tables.precedence)
     if timed is None or timed.makespan >= incumbent.makespan - 1e-9:
         return Repair(plan, None, spent, arcs, whole)
     return Repair(found, timed, spent, arcs)
