@@ -1,7 +1,7 @@
 """The cost of checking every planner output against the timing semantics (``--no-check``).
 
 For the built-in scenarios and generated problems of 4x7, 6x12, 10x20 and 20x40 (robots x
-tasks), S is planned once through a checked session; the table shows the planning time,
+tasks), S is planned once through a checked pipeline; the table shows the planning time,
 the time ``check_solution`` took on S, and the median time to answer the foils of
 ``bench_explain`` with the check on and off (S' is checked too when it is on).
 

@@ -18,10 +18,11 @@ from typing import TYPE_CHECKING
 from cemrs_core.base.lazy import open_door
 
 if TYPE_CHECKING:
+    from cemrs_core.app.context import CommandContext, pass_command_context
     from cemrs_core.app.diagnosis.results import Candidate, Diagnosis, diagnosis_json
     from cemrs_core.app.diagnosis.search import diagnose
     from cemrs_core.app.manager import Plugins, parse_ref
-    from cemrs_core.app.options import global_options
+    from cemrs_core.app.options import Settings
     from cemrs_core.app.output import explain_json, plan_json
     from cemrs_core.app.pipeline import Pipeline
     from cemrs_core.app.scoring import COLUMNS, RepairMade, RunRow, Score, score

@@ -10,7 +10,6 @@ import importlib.metadata as md
 import logging
 import math
 import os
-import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,7 +17,9 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 import pluggy
 
+from cemrs_core.base.defaults import DEFAULTS
 from cemrs_core.base.errors import OptionError, PluginError, UnknownPluginError
+from cemrs_core.base.limits import DECIMAL, MAX_NUMBER
 from cemrs_core.plugin import hookspecs  # the module itself
 from cemrs_core.plugin.boundary import guard
 from cemrs_core.plugin.descriptors import (
@@ -181,7 +182,14 @@ class Plugins:
     def planner(self, name: str, options: dict[str, str] | None = None, seed: int = 0) -> Planner:
         spec = self.planner_spec(name)
         opts = build_options("planner", spec.name, spec.options_model(), options or {})
+        if spec.uses_planners:  # it asks others for plans: through this manager, never one of its own
+            return self._make("planner", spec.name, lambda: spec.factory(opts, seed, self._planners))
         return self._make("planner", spec.name, lambda: spec.factory(opts, seed))
+
+    def _planners(self, name: str, seed: int) -> Planner:
+        """The ``PlannerMaker`` a planner that ``uses_planners`` gets: planner ``name``, its
+        options the defaults."""
+        return self.planner(name, seed=seed)
 
     def explainer_spec(self, name: str) -> ExplainerSpec:
         return self._typed(self.spec("explainer", name), ExplainerSpec)
@@ -227,17 +235,17 @@ class Plugins:
 
     def pipeline(
         self,
-        planner: str = "itags",
-        explainer: str | None = "cemrs",
+        planner: str = DEFAULTS.planner,
+        explainer: str | None = DEFAULTS.explainer,
         *,
         planner_options: dict[str, str] | None = None,
         explainer_options: dict[str, str] | None = None,
-        comparator: str = "cemrs",
-        filter: str = "threshold",  # noqa: A002 - the plugin kind's name
-        templates: str = "en",
+        comparator: str = DEFAULTS.comparator,
+        filter: str = DEFAULTS.filter,  # noqa: A002 - the plugin kind's name
+        templates: str = DEFAULTS.templates,
         template_dir: Path | None = None,
-        threshold: float = 0.1,
-        seed: int = 0,
+        threshold: float = DEFAULTS.threshold,
+        seed: int = DEFAULTS.seed,
         check: bool = True,
     ) -> Pipeline:
         """The planner (guarded and checked) and, unless ``explainer`` is None, the
@@ -288,14 +296,11 @@ class Plugins:
         return out + list(self.failures)
 
 
-_DECIMAL = re.compile(r"^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$")
-
-
 def _plain_number(value: object) -> bool:
     if not isinstance(value, str):
         return True  # built in code: the model checks it
     text = value.strip()
-    return bool(_DECIMAL.match(text)) and len(text) <= 40 and math.isfinite(float(text))
+    return bool(DECIMAL.match(text)) and len(text) <= MAX_NUMBER and math.isfinite(float(text))
 
 
 def build_options(kind: str, name: str, model: type[BaseModel], pairs: dict[str, str]) -> BaseModel:

@@ -1,30 +1,34 @@
 """Global options, accepted before or after the command (``cemrs --planner x plan`` and
-``cemrs plan --planner x`` mean the same); the one given after the command wins."""
+``cemrs plan --planner x`` mean the same); the one given after the command wins, and the
+repeatable ones add up. Their values go into the ``Settings`` of the command context
+(``cemrs_core.app.context``), not to a command's function."""
 
 from __future__ import annotations
 
-import re
 from collections.abc import Callable
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 import click
 
-F = TypeVar("F", bound=Callable[..., Any])
+from cemrs_core.base.defaults import DEFAULTS
+from cemrs_core.base.limits import DECIMAL, MAX_NUMBER
 
 
 @dataclass
 class Settings:
-    planner: str = "itags"
-    explainer: str = "cemrs"
-    comparator: str = "cemrs"
-    filter: str = "threshold"
-    templates: str = "en"
+    """The global options of one run, as merged from both sides of the command name."""
+
+    planner: str = DEFAULTS.planner
+    explainer: str = DEFAULTS.explainer
+    comparator: str = DEFAULTS.comparator
+    filter: str = DEFAULTS.filter
+    templates: str = DEFAULTS.templates
     template_dir: Path | None = None
-    threshold: float = 0.1
+    threshold: float = DEFAULTS.threshold
     format: str = "text"
-    seed: int = 0
+    seed: int = DEFAULTS.seed
     planner_opt: tuple[str, ...] = field(default_factory=tuple)
     explainer_opt: tuple[str, ...] = field(default_factory=tuple)
     no_timings: bool = False
@@ -33,16 +37,12 @@ class Settings:
     verify: bool = False
 
 
-_DECIMAL = re.compile(r"^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$")
-
-
 class _Plain:
-    """A number as a user types it: ASCII decimal digits (no '1_0', no other scripts'
-    digits, no 'nan' or 'inf'), checked when the option is parsed."""
+    """A number as a user types it (``DECIMAL``), checked when the option is parsed."""
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
-        if isinstance(value, str) and (not _DECIMAL.match(value.strip()) or len(value) > 40):
-            self.fail(f"{value[:40]!r} is not a plain decimal number", param, ctx)  # type: ignore[attr-defined]
+        if isinstance(value, str) and (not DECIMAL.match(value.strip()) or len(value) > MAX_NUMBER):
+            self.fail(f"{value[:MAX_NUMBER]!r} is not a plain decimal number", param, ctx)  # type: ignore[attr-defined]
         return super().convert(value, param, ctx)  # type: ignore[misc]
 
 
@@ -60,57 +60,53 @@ def _path_given(ctx: click.Context, param: click.Parameter, value: str | None) -
     return None if value is None else Path(value)
 
 
-_OPTIONS: list[Callable[[F], F]] = [
-    click.option("--planner", default=None, help="Planner plugin (default: itags)."),
-    click.option("--explainer", default=None, help="Explainer plugin (default: cemrs; cmaoe is the baseline)."),
-    click.option("--comparator", default=None, help="Comparator plugin used by cemrs (default: cemrs)."),
-    click.option("--filter", "filter_", default=None, help="Critical-factor filter plugin (default: threshold)."),
-    click.option("--templates", default=None, help="Template pack (default: en)."),
-    click.option("--template-dir", default=None, callback=_path_given,
-                 help="Folder of NAME.j2 files overriding single templates of the pack."),
-    click.option("-Z", "--threshold", default=None, type=Finite(min=0),
-                 help="Critical-factor threshold Z, >= 0 (default: 0.1)."),
-    click.option("--format", "format_", default=None, type=click.Choice(["text", "json"]),
-                 help="Output format (default: text)."),
-    click.option("--seed", default=None, type=Whole(0, 2**31 - 1),
-                 help="Random seed for motion planning, 0 to 2147483647 (default: 0)."),
-    click.option("--planner-opt", multiple=True, metavar="KEY=VALUE", help="Planner option (repeatable)."),
-    click.option("--explainer-opt", multiple=True, metavar="KEY=VALUE", help="Explainer option (repeatable)."),
-    click.option("--no-timings", is_flag=True, default=None,
-                 help="Leave wall-clock times out of JSON stats (byte-identical output)."),
-    click.option("--no-check", is_flag=True, default=None,
-                 help="Do not check the planner's solutions against the timing semantics."),
-    click.option("--debug", is_flag=True, default=None, help="Show the traceback of an error."),
-    click.option("--verify", is_flag=True, default=None,
-                 help="Re-derive every number the explanation states from D, S and S' (explain)."),
-]
+# Each global option: its flags and click attributes. The parameter name is the Settings field.
+OPTIONS: tuple[tuple[tuple[str, ...], dict[str, Any]], ...] = (
+    (("--planner",), {"help": f"Planner plugin (default: {DEFAULTS.planner})."}),
+    (("--explainer",), {"help": f"Explainer plugin (default: {DEFAULTS.explainer}; cmaoe is the baseline)."}),
+    (("--comparator",), {"help": f"Comparator plugin used by cemrs (default: {DEFAULTS.comparator})."}),
+    (("--filter",), {"help": f"Critical-factor filter plugin (default: {DEFAULTS.filter})."}),
+    (("--templates",), {"help": f"Template pack (default: {DEFAULTS.templates})."}),
+    (("--template-dir",), {"callback": _path_given,
+                           "help": "Folder of NAME.j2 files overriding single templates of the pack."}),
+    (("-Z", "--threshold"), {"type": Finite(min=0),
+                             "help": f"Critical-factor threshold Z, >= 0 (default: {DEFAULTS.threshold:g})."}),
+    (("--format",), {"type": click.Choice(["text", "json"]), "help": "Output format (default: text)."}),
+    (("--seed",), {"type": Whole(0, 2**31 - 1),
+                   "help": f"Random seed for motion planning, 0 to 2147483647 (default: {DEFAULTS.seed})."}),
+    (("--planner-opt",), {"multiple": True, "metavar": "KEY=VALUE", "help": "Planner option (repeatable)."}),
+    (("--explainer-opt",), {"multiple": True, "metavar": "KEY=VALUE", "help": "Explainer option (repeatable)."}),
+    (("--no-timings",), {"is_flag": True, "help": "Leave wall-clock times out of JSON stats (byte-identical output)."}),
+    (("--no-check",), {"is_flag": True, "help": "Do not check the planner's solutions against the timing semantics."}),
+    (("--debug",), {"is_flag": True, "help": "Show the traceback of an error."}),
+    (("--verify",), {"is_flag": True,
+                     "help": "Re-derive every number the explanation states from D, S and S' (explain)."}),
+)
 
-_RENAMES = {"filter_": "filter", "format_": "format"}
+Keep = Callable[[click.Context, str, Any], None]
 
 
-def global_options(func: F) -> F:
-    for option in reversed(_OPTIONS):
-        func = option(func)
-    return func
+def make_options(keep: Keep) -> list[click.Option]:
+    """The global options, new objects for one command: each hands its parsed value (None
+    when not given) to ``keep(ctx, name, value)`` instead of to the command's function."""
+
+    def option(decls: tuple[str, ...], attrs: dict[str, Any]) -> click.Option:
+        convert = attrs.get("callback")
+
+        def kept(ctx: click.Context, param: click.Parameter, value: Any) -> None:
+            keep(ctx, param.name or "", convert(ctx, param, value) if convert is not None else value)
+
+        made: dict[str, Any] = {**attrs, "expose_value": False, "callback": kept}
+        if not attrs.get("multiple"):
+            made["default"] = None  # not given at this level (a repeatable one's is ())
+        return click.Option(decls, **made)
+
+    return [option(decls, attrs) for decls, attrs in OPTIONS]
 
 
-def absorb(ctx: click.Context, values: dict[str, Any]) -> Settings:
-    """Merge the options given at this level into the context's settings."""
-    root = ctx.find_root()
-    settings = root.obj if isinstance(root.obj, Settings) else Settings()
-    root.obj = settings
-    names = {f.name for f in fields(Settings)}
-    for key in list(values):
-        name = _RENAMES.get(key, key)
-        if name not in names:
-            continue
-        value = values.pop(key)
-        if value is None or value == ():
-            continue  # not given at this level: keep what the other level said
-        if isinstance(value, tuple):
-            value = getattr(settings, name) + value
-        setattr(settings, name, value)
-    return settings
+def flag(name: str) -> str:
+    """A global option's long flag, as a message names it (``planner_opt``: ``--planner-opt``)."""
+    return next(max(decls, key=len) for decls, _ in OPTIONS if max(decls, key=len)[2:].replace("-", "_") == name)
 
 
 def parse_pairs(pairs: tuple[str, ...], flag: str) -> dict[str, str]:

@@ -9,6 +9,8 @@ pydantic: the CLI reads these numbers at start-up).
 
 from __future__ import annotations
 
+import re
+
 MIN_SPEED, MAX_SPEED = 1e-3, 1e4  # m/s
 MAX_COORD = 1e7  # m, |x| and |y| of every point, bound and corner
 MAX_DURATION = 1e7  # s, a task's work
@@ -31,3 +33,8 @@ MAX_DEPTH = 32  # nesting of lists and mappings in a YAML or JSON file
 MAX_VALUES = 1_000_000  # values in one parsed file, YAML aliases counted each time used
 MAX_DIGITS = 30  # of an integer written in a file
 MAX_PATH = 4096  # characters of a path
+
+# A number as a user types it (an option's value): ASCII decimal digits, no '1_0', no other
+# scripts' digits, no 'nan' or 'inf' (float() takes them all), at most MAX_NUMBER characters.
+DECIMAL = re.compile(r"^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$")
+MAX_NUMBER = 40

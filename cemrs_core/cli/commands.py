@@ -1,4 +1,10 @@
-"""The sub-commands. Each prints one result on stdout; logs go to stderr."""
+"""The core's own commands: ``plan``, ``explain``, ``diagnose``, ``plugins`` and ``scenarios``.
+
+They are registered exactly as a plugin's commands are: this module is a plugin whose
+``cemrs_subcommands`` hook returns them, and ``cemrs_core.cli.main`` registers it with a
+plugin manager of its own (it is no installed plugin, so ``cemrs plugins`` does not list it).
+Each command is handed the ``CommandContext`` and prints one result on stdout; logs go to stderr.
+"""
 
 from __future__ import annotations
 
@@ -8,58 +14,32 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
+from cemrs_core.app.context import CommandContext, pass_command_context
+from cemrs_core.app.diagnosis.budgets import CHECKS, DEFAULT_BUDGET
 from cemrs_core.app.manager import KINDS, Plugins
-from cemrs_core.app.options import Settings, absorb, global_options, parse_pairs
+from cemrs_core.app.options import Settings
 from cemrs_core.base.errors import FoilError
+from cemrs_core.plugin.descriptors import SubcommandSpec
+from cemrs_core.plugin.hookspecs import hookimpl
 
 if TYPE_CHECKING:  # a command imports the models, solvers and templates it runs, when it runs
-    from cemrs_core.app.pipeline import Pipeline
     from cemrs_core.model.domain import Domain
     from cemrs_core.model.explanation import Explanation
     from cemrs_core.model.solution import Solution
     from cemrs_core.plugin.protocols import Renderer
 
 
-def _setup(ctx: click.Context, values: dict[str, Any]) -> tuple[Settings, Plugins]:
-    settings = absorb(ctx, values)
-    return settings, loaded_plugins(ctx)
-
-
-def loaded_plugins(ctx: click.Context) -> Plugins:
-    """The run's plugins: the ``cemrs`` group's, loaded on first need (or loaded now, when
-    a test calls a command on its own)."""
-    root = ctx.find_root()
-    plugins = root.meta.get("cemrs.plugins")
-    if not isinstance(plugins, Plugins):
-        load = getattr(root.command, "plugins", None)  # the group of cli.main
-        plugins = load(root) if callable(load) else None
-        if not isinstance(plugins, Plugins):
-            plugins = root.meta["cemrs.plugins"] = Plugins.load()
-    return plugins
-
-
-def session(s: Settings, plugins: Plugins, explainer: bool) -> Pipeline:
-    return plugins.pipeline(
-        s.planner, s.explainer if explainer else None,
-        planner_options=parse_pairs(s.planner_opt, "--planner-opt"),
-        explainer_options=parse_pairs(s.explainer_opt, "--explainer-opt"),
-        comparator=s.comparator, filter=s.filter, templates=s.templates, template_dir=s.template_dir,
-        threshold=s.threshold, seed=s.seed, check=not s.no_check,
-    )
-
-
 @click.command("plan")
 @click.argument("scenario")
-@global_options
-@click.pass_context
-def plan_cmd(ctx: click.Context, scenario: str, **values: Any) -> None:
+@pass_command_context
+def plan_cmd(cc: CommandContext, scenario: str) -> None:
     """Plan SCENARIO (a file or a built-in name) and print the system solution S."""
     from cemrs_core.app.output import dumps, plan_json, plan_text
     from cemrs_core.app.sources import open_scenario
 
-    s, plugins = _setup(ctx, values)
+    s, plugins = cc.settings, cc.plugins
     domain = open_scenario(scenario, plugins)
-    work = session(s, plugins, explainer=False)
+    work = cc.pipeline(explainer=False)
     solution = work.plan(domain)
     if s.format == "json":
         click.echo(dumps(plan_json(scenario, work.planner_name, solution, s.no_timings, domain)))
@@ -83,22 +63,21 @@ def plan_renderer(plugins: Plugins, s: Settings) -> Renderer:
 @click.argument("scenario")
 @click.option("--foil", "foils", multiple=True, required=True, metavar="FOIL",
               help="A foil question, e.g. 'firetruck1 -> D1' or 'why is firetruck1 not assigned to D1' (repeatable).")
-@global_options
-@click.pass_context
-def explain_cmd(ctx: click.Context, scenario: str, foils: tuple[str, ...], **values: Any) -> None:
+@pass_command_context
+def explain_cmd(cc: CommandContext, scenario: str, foils: tuple[str, ...]) -> None:
     """Explain the system solution of SCENARIO against a foil."""
     from cemrs_core.app.output import dumps, explain_json, question_lines
     from cemrs_core.app.pipeline import check_size
     from cemrs_core.app.sources import open_scenario
     from cemrs_core.model.questions import parse_question
 
-    s, plugins = _setup(ctx, values)
+    s, plugins = cc.settings, cc.plugins
     domain = open_scenario(scenario, plugins)
     questions = [parse_question(text, domain) for text in foils]  # before planning: fail fast
     if not questions:
         raise FoilError("give at least one --foil")
     check_size(questions)
-    work = session(s, plugins, explainer=True)
+    work = cc.pipeline(explainer=True)
     system = work.plan(domain)
     result = work.explain(domain, system, questions)
     checked = verified(domain, system, result, s.threshold) if s.verify else {}
@@ -132,13 +111,12 @@ def verified(domain: Domain, system: Solution, result: Explanation, threshold: f
 @click.command("plugins")
 @click.option("--options", "show_options", is_flag=True,
               help="Under each planner, explainer and operator, its options with their defaults.")
-@global_options
-@click.pass_context
-def plugins_cmd(ctx: click.Context, show_options: bool, **values: Any) -> None:
+@pass_command_context
+def plugins_cmd(cc: CommandContext, show_options: bool) -> None:
     """List installed plugins: what each provides, its distribution and version."""
     from cemrs_core.app.output import dumps
 
-    s, plugins = _setup(ctx, values)
+    s, plugins = cc.settings, cc.plugins
     infos = plugins.describe()
     if s.format == "json":  # the whole picture, options included
         click.echo(dumps({"plugins": [
@@ -183,14 +161,13 @@ def _options(plugins: Plugins, kind: str, name: str) -> dict[str, dict[str, Any]
 
 
 @click.command("scenarios")
-@global_options
-@click.pass_context
-def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
+@pass_command_context
+def scenarios_cmd(cc: CommandContext) -> None:
     """List the built-in scenarios (usable by name as SCENARIO)."""
     from cemrs_core.app.output import dumps
     from cemrs_core.scenarios.catalog import builtin_names, summary
 
-    s = absorb(ctx, values)
+    s = cc.settings  # the plugins are not loaded: a built-in scenario needs none
     rows = []
     for name in builtin_names():
         d = summary(name)
@@ -200,3 +177,61 @@ def scenarios_cmd(ctx: click.Context, **values: Any) -> None:
         return
     for r in rows:
         click.echo(f"{r['name']:<8} {r['robots']} robots x {r['tasks']} tasks  {r['title']}")
+
+
+@click.command("diagnose")
+@click.argument("scenario")
+@click.option("--foil", "foils", multiple=True, metavar="FOIL",
+              help="A foil question, as for explain (repeatable); needed when S is feasible.")
+@click.option("--also-foil", "also", multiple=True, metavar="FOIL",
+              help="Another foil the operator asked, its questions separated by ';' (repeatable): "
+                   "changes that make more of them win rank first.")
+@click.option("--budget", type=click.IntRange(min=1), default=DEFAULT_BUDGET, show_default=True,
+              help="Most planner calls (complete or plan) the search may make.")
+@click.option("--checks", type=click.IntRange(min=0), default=CHECKS, show_default=True,
+              help="Best successes for which the planner is asked whether it would choose the foil.")
+@pass_command_context
+def diagnose_cmd(cc: CommandContext, scenario: str, foils: tuple[str, ...], also: tuple[str, ...], budget: int,
+                 checks: int) -> None:
+    """Which changes of SCENARIO's D would make the foil feasible and no longer than S.
+
+    With an infeasible S (no --foil needed): which single values would make D feasible.
+    """
+    from cemrs_core.app.diagnosis.results import diagnosis_json
+    from cemrs_core.app.diagnosis.search import diagnose
+    from cemrs_core.app.output import dumps, question_lines
+    from cemrs_core.app.sources import open_scenario
+    from cemrs_core.model.questions import parse_question
+    from cemrs_core.plugin.templates import render_segments
+
+    s, plugins = cc.settings, cc.plugins
+    domain = open_scenario(scenario, plugins)
+    questions = [parse_question(text, domain) for text in foils]  # before planning: fail fast
+    others = [[parse_question(q, domain) for q in group.split(";") if q.strip()] for group in also]
+    work = cc.pipeline(explainer=False)
+    renderer = plugins.renderer(s.templates, s.template_dir)
+    system = work.plan(domain)
+    result = diagnose(work, domain, system, questions, budget=budget, checks=checks,
+                      also=[o for o in others if o])
+    text, segments = render_segments(renderer, "diagnosis", **result.values(domain))
+    if s.format == "json":
+        click.echo(dumps(diagnosis_json(scenario, work.planner_name, system, result, text, s.no_timings, segments)))
+        return
+    if questions and result.mode == "foil":
+        click.echo(question_lines(renderer, list(result.questions)))
+    click.echo(text)
+
+
+@hookimpl
+def cemrs_subcommands() -> list[SubcommandSpec]:
+    """The core's own commands, given as commands (not references): this module is loaded
+    with the CLI, and ``cemrs --help`` words them by their docstrings."""
+    return [
+        SubcommandSpec(name="plan", description="plan a scenario and print the system solution S", command=plan_cmd),
+        SubcommandSpec(name="explain", description="explain the system solution of a scenario against a foil",
+                       command=explain_cmd),
+        SubcommandSpec(name="diagnose", description="which changes of D would make the foil win",
+                       command=diagnose_cmd),
+        SubcommandSpec(name="plugins", description="list installed plugins", command=plugins_cmd),
+        SubcommandSpec(name="scenarios", description="list the built-in scenarios", command=scenarios_cmd),
+    ]

@@ -1,8 +1,10 @@
 """The ``cemrs`` command: errors become one line on stderr and exit status 2.
 
-The built-in commands and every plugin's ``cemrs_subcommands`` are one click group. The
-plugins are loaded once, when first needed: to list the commands, to find a plugin's
-command, or by a command that uses them (``cemrs scenarios`` needs none).
+The core's own commands (``cemrs_core.cli.commands``, registered like a plugin) and every
+plugin's ``cemrs_subcommands`` are one click group; each command gets the global options
+and is handed the run's ``CommandContext``. The plugins are loaded once, when first needed:
+to list the commands, to find a plugin's command, or by a command that uses them (``cemrs
+scenarios`` needs none).
 """
 
 from __future__ import annotations
@@ -17,15 +19,22 @@ from typing import Any
 import click
 
 from cemrs_core import __version__
+from cemrs_core.app.context import CommandContext, add_global_options, command_context, global_params
 from cemrs_core.app.manager import Plugins
-from cemrs_core.app.options import Settings, absorb, global_options
+from cemrs_core.app.options import Settings
 from cemrs_core.base.errors import CemrsError, PluginError
-from cemrs_core.cli.commands import explain_cmd, plan_cmd, plugins_cmd, scenarios_cmd
-from cemrs_core.cli.diagnose import diagnose_cmd
+from cemrs_core.cli import commands
 from cemrs_core.plugin.boundary import guard
 from cemrs_core.plugin.descriptors import SubcommandSpec
 
-BUILTIN = (plan_cmd, explain_cmd, diagnose_cmd, plugins_cmd, scenarios_cmd)
+CORE = "cemrs_core"  # the name the core's own commands are registered under, as a plugin's name
+
+
+def core_plugins() -> Plugins:
+    """A plugin manager holding the core's own plugin (its commands) and no installed one."""
+    plugins = Plugins.empty()
+    plugins.register(commands, CORE, distribution="cemrs", version=__version__)
+    return plugins
 
 
 class CemrsGroup(click.Group):
@@ -35,33 +44,34 @@ class CemrsGroup(click.Group):
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.lazy: dict[str, tuple[SubcommandSpec, str]] = {}  # name -> (spec, owning plugin)
-        self.loader: Callable[[], Plugins] | None = None  # set by make_cli
+        self.loader: Callable[[], Plugins] = Plugins.load  # set by make_cli
         self.loaded: Plugins | None = None
 
     def add_lazy(self, spec: SubcommandSpec, owner: str) -> None:
         self.lazy[spec.name] = (spec, owner)
 
-    def plugins(self, ctx: click.Context) -> Plugins | None:
-        """The plugins (loaded now, on first need) with their commands added to the group;
-        the run's commands find them in the root context."""
-        if self.loaded is None and self.loader is not None:
+    def plugins(self) -> Plugins:
+        """The plugins (loaded now, on first need) with their commands added to the group."""
+        if self.loaded is None:
             self.loaded = self.loader()
             add_subcommands(self, self.loaded)
-        if self.loaded is not None:
-            ctx.find_root().meta["cemrs.plugins"] = self.loaded
         return self.loaded
 
+    def invoke(self, ctx: click.Context) -> Any:
+        command_context(ctx).load = self.plugins  # the run's commands use the group's plugins
+        return super().invoke(ctx)
+
     def list_commands(self, ctx: click.Context) -> list[str]:
-        self.plugins(ctx)
+        self.plugins()
         return sorted(set(self.commands) | set(self.lazy))
 
     def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
         if cmd_name not in self.commands:  # a plugin's command, or none
-            self.plugins(ctx)
+            self.plugins()
         if cmd_name not in self.commands and cmd_name in self.lazy:
             spec, owner = self.lazy[cmd_name]
             with guard("plugin", owner):
-                self.commands[cmd_name] = spec.load_command()
+                self.commands[cmd_name] = add_global_options(spec.load_command(), spec.listed_options)
         return super().get_command(ctx, cmd_name)
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
@@ -80,14 +90,12 @@ class CemrsGroup(click.Group):
 
 
 def make_cli(plugins: Plugins | Callable[[], Plugins]) -> CemrsGroup:
-    """The ``cemrs`` group: the built-in commands and the installed plugins' commands
+    """The ``cemrs`` group: the core's own commands and the installed plugins' commands
     (``plugins``, or a function that loads them when first needed)."""
 
     @click.group(cls=CemrsGroup, context_settings={"help_option_names": ["-h", "--help"]})
-    @global_options
     @click.version_option(__version__, prog_name="cemrs")
-    @click.pass_context
-    def cli(ctx: click.Context, **values: Any) -> None:
+    def cli() -> None:
         """Contrastive explanations of multi-robot plans (CE-MRS).
 
         Plan a scenario, then ask why the plan is as it is:
@@ -96,10 +104,9 @@ def make_cli(plugins: Plugins | Callable[[], Plugins]) -> CemrsGroup:
 
           cemrs explain sar-1 --foil "firetruck1 -> D1"
         """
-        absorb(ctx, values)
 
-    for command in BUILTIN:
-        cli.add_command(command)
+    cli.params[:0] = global_params()  # as given before the command name
+    add_subcommands(cli, core_plugins())
     if isinstance(plugins, Plugins):
         cli.loaded = plugins
         add_subcommands(cli, plugins)
@@ -109,7 +116,8 @@ def make_cli(plugins: Plugins | Callable[[], Plugins]) -> CemrsGroup:
 
 
 def add_subcommands(group: CemrsGroup, plugins: Plugins) -> None:
-    """Every plugin command, named by its descriptor; a clash with another command is an error."""
+    """Every plugin command, named by its descriptor, with the global options; a clash with
+    another command is an error."""
     for spec in plugins.subcommands():
         owner = plugins.owner("subcommand", spec.name)
         if spec.name in group.commands or spec.name in group.lazy:
@@ -117,7 +125,7 @@ def add_subcommands(group: CemrsGroup, plugins: Plugins) -> None:
         if isinstance(spec.command, str):
             group.add_lazy(spec, owner)
         else:
-            group.add_command(spec.command, spec.name)
+            group.add_command(add_global_options(spec.command, spec.listed_options), spec.name)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -125,9 +133,10 @@ def main(argv: list[str] | None = None) -> None:
     # numpy's overflow and invalid-value warnings are about numbers the models already
     # bound; a user reads cemrs's own lines, not a library's second line.
     warnings.filterwarnings("ignore", category=RuntimeWarning)
-    settings = Settings()  # filled in as click parses: _report reads --debug from it
+    context = CommandContext()  # filled in as click parses: _report reads --debug from it
+    settings = context.settings
     try:
-        make_cli(Plugins.load).main(args=argv, prog_name="cemrs", standalone_mode=False, obj=settings)
+        make_cli(Plugins.load).main(args=argv, prog_name="cemrs", standalone_mode=False, obj=context)
     except click.exceptions.Abort:
         click.echo("cemrs: aborted", err=True)
         sys.exit(130)

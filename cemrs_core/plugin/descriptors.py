@@ -60,12 +60,23 @@ class _Optioned(_Spec):
         return options
 
 
+PlannerMaker = Callable[[str, int], "Planner"]  # planners(name, seed): another installed planner
+
+
 @dataclass(frozen=True)
 class PlannerSpec(_Optioned):
-    """``factory(options, seed)`` makes a Planner; ``options`` validates ``--planner-opt``."""
+    """``factory(options, seed)`` makes a Planner; ``options`` validates ``--planner-opt``.
 
-    factory: Callable[[Any, int], Planner] = field(repr=False)
+    ``uses_planners``: the planner asks another installed planner for plans (the exact
+    planner's hint). Its factory is then called as ``factory(options, seed, planners)``,
+    where the ``PlannerMaker`` ``planners(name, seed)`` makes planner ``name`` with its
+    default options through the plugin manager that makes this one (raising
+    ``PluginError`` when no plugin it loaded provides it), so a plugin never builds a
+    manager of its own and what the user disabled stays disabled."""
+
+    factory: Callable[..., Planner] = field(repr=False)
     options: type[BaseModel] | str = NO_OPTIONS
+    uses_planners: bool = False
 
 
 @dataclass(frozen=True)
@@ -157,12 +168,14 @@ class SubcommandSpec(_Spec):
     ``"package.module:command"`` reference imported only when the command runs (``cemrs
     --help`` then shows ``description``), so a plugin's command costs nothing to the others.
 
-    Decorate its function with ``global_options`` (from ``cemrs_core.plugin``) to accept
-    ``--format``, ``--debug`` and the rest; errors it raises as ``CemrsError`` become one
-    line and exit status 2, like the built-in commands'.
+    The core adds the global options (``--format``, ``--debug`` and the rest) to it, except
+    any whose flag it defines itself; ``listed_options`` names those its ``--help`` shows
+    (default: all), for a command that refuses the others. Errors it raises as
+    ``CemrsError`` become one line and exit status 2, like the core's own commands'.
     """
 
     command: click.Command | str = field(repr=False)
+    listed_options: tuple[str, ...] | None = None
 
     def load_command(self) -> click.Command:
         """The click command, imported now when it was given as a reference."""

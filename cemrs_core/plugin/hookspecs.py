@@ -143,17 +143,19 @@ def cemrs_scenario_readers() -> list[ScenarioReaderSpec]:
 def cemrs_subcommands() -> list[SubcommandSpec]:
     """Commands a plugin adds to ``cemrs`` (``cemrs NAME ...``).
 
-    :return: descriptors holding a click command; its name is the descriptor's name.
+    :return: descriptors holding a click command; its name is the descriptor's name. The
+        core adds the global options (``--format``, ``--debug``, ...) to the command; a
+        command that reads them, or the plugins, asks for the ``CommandContext`` with
+        ``@pass_command_context`` (both from ``cemrs_core.app``, the applications' door).
 
     Example::
 
         import click
-        from cemrs_core.plugin import CemrsError, SubcommandSpec, global_options, hookimpl
+        from cemrs_core.plugin import CemrsError, SubcommandSpec, hookimpl
 
         @click.command("hello")
         @click.argument("who")
-        @global_options
-        def hello(who, **_):
+        def hello(who):
             # click shows this function's docstring as the command's help
             if not who.isalpha():
                 raise CemrsError(f"'{who}' is not a name")  # one line, exit 2

@@ -180,6 +180,35 @@ def test_broken_plugin_is_named_and_skipped_or_fatal_when_strict(plugin_site, mo
         Plugins.load()
 
 
+class Hinted:
+    """A planner that plans with the plan of another one, made by the manager that made it."""
+
+    def __init__(self, planners, seed):
+        self.planners, self.seed = planners, seed
+
+    def plan(self, domain):
+        return self.planners("idle", self.seed).plan(domain)
+
+    def complete(self, domain, allocation, orders=None):
+        return self.plan(domain)
+
+
+class HintedPlugin:
+    @hookimpl
+    def cemrs_planners(self):
+        return [PlannerSpec(name="hinted", description="asks idle", uses_planners=True,
+                            factory=lambda options, seed, planners: Hinted(planners, seed))]
+
+
+def test_a_planner_that_uses_planners_gets_them_from_the_manager_that_made_it(plugins):
+    plugins.register(HintedPlugin(), "hinted")
+    with pytest.raises(UnknownPluginError, match="unknown planner 'idle'; installed: hinted"):
+        plugins.planner("hinted").plan(load_scenario("sar-1"))  # only what this manager loaded
+    plugins.register(IdlePlugin(), "idle")
+    solution = plugins.planner("hinted", seed=4).plan(load_scenario("sar-1"))
+    assert not solution.feasible and all(team == [] for team in solution.allocation.values())
+
+
 def test_disable_plugins_by_environment(monkeypatch):
     monkeypatch.setenv("CEMRS_DISABLE_PLUGINS", "cmaoe, itags")
     plugins = Plugins.load()

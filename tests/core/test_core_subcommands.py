@@ -8,13 +8,11 @@ from conftest import run_cli
 
 HELLO = """
     import click
-    from cemrs_core.app import global_options
     from cemrs_core.plugin import CemrsError, SubcommandSpec, hookimpl
 
     @click.command("hello")
     @click.argument("who")
-    @global_options
-    def hello(who, **_):
+    def hello(who):
         '''Greet WHO.'''
         if not who.isalpha():
             raise CemrsError(f"'{who}' is not a name")
@@ -36,6 +34,39 @@ def test_a_plugin_command_runs_is_listed_and_reports_errors_in_one_line(plugin_s
     listed = json.loads(run_cli("plugins", "--format", "json", env=env).stdout)["plugins"]
     provides = {(p["name"], k["kind"], k["name"]) for p in listed for k in p["provides"]}
     assert ("hello", "subcommand", "hello") in provides
+
+
+ASKING = """
+    import click
+    from cemrs_core.app import CommandContext, pass_command_context
+    from cemrs_core.plugin import SubcommandSpec, hookimpl
+
+    @click.command("ask")
+    @click.option("--seed", "own_seed", default="mine", help="A --seed of its own.")
+    @pass_command_context
+    def ask(cc: CommandContext, own_seed: str) -> None:
+        '''Print what the context says.'''
+        s = cc.settings
+        click.echo(f"{s.planner} {s.format} {s.threshold} {s.seed} {own_seed} {','.join(cc.given)} "
+                   f"{'itags' in cc.plugins.names('planner')}")
+
+    @hookimpl
+    def cemrs_subcommands():
+        return [SubcommandSpec(name="ask", description="print the context", command=ask,
+                               listed_options=("planner",))]
+"""
+
+
+def test_a_plugin_command_is_handed_the_context_with_the_global_options_from_either_side(plugin_site):
+    env = plugin_site("cemrs-ask", {"cemrs_ask.py": ASKING}, {"ask": "cemrs_ask"})
+    ran = run_cli("--planner", "exact", "-Z", "0.3", "--seed", "4", "ask", "--format", "json", "-Z", "0.2",
+                  "--seed", "7", env=env)
+    # after the command wins; its own --seed is its own, the global one only before it
+    assert ran.returncode == 0 and ran.stdout == "exact json 0.2 4 7 planner,threshold,format,seed True\n", ran.stderr
+    assert run_cli("ask", env=env).stdout == "itags text 0.1 0 mine  True\n"
+    shown = run_cli("ask", "--help", env=env).stdout
+    assert "--planner" in shown and "--format" not in shown and "A --seed of its own." in shown
+    assert "--no-check" not in shown and run_cli("ask", "--no-check", env=env).returncode == 0  # hidden, taken
 
 
 def test_import_itags_is_the_itags_plugins_command():

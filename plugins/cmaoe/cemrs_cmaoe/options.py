@@ -6,6 +6,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from cemrs_core.plugin import DEFAULTS
+
 
 class CmaoeOptions(BaseModel):
     """Bounds of the search for S'. Within them the search is exact (see the docs)."""
@@ -30,7 +32,7 @@ class CmaoeOptions(BaseModel):
         description="most coalitions whose coverage is tested (with Q and Y*) while enumerating",
     )
     time_limit: float = Field(
-        60.0, gt=0, le=86_400,
+        DEFAULTS.answer_time_limit, gt=0, le=DEFAULTS.max_time_limit,
         description=("wall-clock seconds for the whole answer, the planner's completions included: "
                      "past it the search stops as at a bound, with the best S' found so far; an answer "
                      "refused when P's direct application itself was not completed in time"),

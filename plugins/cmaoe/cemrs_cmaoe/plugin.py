@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from cemrs_core.plugin import ExplainerSpec, hookimpl
 
 if TYPE_CHECKING:
     from cemrs_cmaoe.explainer import CmaoeExplainer
+    from cemrs_cmaoe.options import CmaoeOptions
 
 TEMPLATE = "cmaoe_explanation"  # the entry template; how a pack splits it into parts is its own affair
 TEMPLATES = (TEMPLATE,)
 
 
-def _explainer(options: Any) -> CmaoeExplainer:
+def _explainer(options: CmaoeOptions) -> CmaoeExplainer:
+    """``options``: validated by the plugin manager against ``CmaoeOptions`` (all of them
+    reach the explainer: its search bounds, style and time limit)."""
     from cemrs_cmaoe.explainer import CmaoeExplainer
-    from cemrs_cmaoe.options import CmaoeOptions
 
-    return CmaoeExplainer(options if isinstance(options, CmaoeOptions) else CmaoeOptions())
+    return CmaoeExplainer(options)
 
 
 @hookimpl

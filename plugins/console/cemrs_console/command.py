@@ -13,34 +13,14 @@ import ipaddress
 import threading
 import webbrowser
 from pathlib import Path
-from typing import Any
 
 import click
 
 from cemrs_console.config import Choices, ConsoleConfig, default_db
-from cemrs_core.app import Plugins, global_options
+from cemrs_core.app import CommandContext, pass_command_context
 from cemrs_core.plugin import CemrsError
 
 LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1", "[::1]")
-
-
-def _given(ctx: click.Context, values: dict[str, Any], name: str) -> Any:
-    """A global option given after the command, else before it, else None."""
-    value = values.get(name)
-    if value not in (None, ()):
-        return value
-    root = ctx.find_root()
-    return None if root is ctx else root.params.get(name)
-
-
-def _pairs(items: tuple[str, ...] | None, flag: str) -> dict[str, str]:
-    out: dict[str, str] = {}
-    for item in items or ():
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip():
-            raise CemrsError(f"{flag} '{item}': expected KEY=VALUE")
-        out[key.strip()] = value.strip()
-    return out
 
 
 def is_loopback(host: str) -> bool:
@@ -52,26 +32,26 @@ def is_loopback(host: str) -> bool:
         return False
 
 
-def build_config(ctx: click.Context, scenario: str | None, db: Path | None, host: str,
-                 values: dict[str, Any]) -> ConsoleConfig:
-    if _given(ctx, values, "format_") == "json":
+def build_config(cc: CommandContext, scenario: str | None, db: Path | None, host: str) -> ConsoleConfig:
+    s = cc.settings
+    if s.format == "json":
         raise CemrsError("serve: --format json is not supported; the console's JSON API is at /api (see /docs)")
     if scenario is not None:
         from cemrs_core.app import load_with_truth
 
         load_with_truth(scenario)  # a scenario that does not load is one line now, not on the page
     folder = Path(scenario).resolve().parent if scenario is not None and Path(scenario).is_file() else Path.cwd()
-    defaults = Choices().updated(planner=_given(ctx, values, "planner"), explainer=_given(ctx, values, "explainer"),
-                                 templates=_given(ctx, values, "templates"),
-                                 threshold=_given(ctx, values, "threshold"), seed=_given(ctx, values, "seed"))
+    defaults = Choices(planner=s.planner, explainer=s.explainer, templates=s.templates, threshold=s.threshold,
+                       seed=s.seed)
+    try:  # a malformed --planner-opt is one line before the server starts, with no pointer to --help
+        planner_options, explainer_options = cc.planner_options, cc.explainer_options
+    except click.UsageError as exc:
+        raise CemrsError(exc.message) from None
     loopback = is_loopback(host)
     return ConsoleConfig(
         db=(db if db is not None else default_db(scenario)).resolve(), scenario=scenario, folder=folder,
-        defaults=defaults,
-        planner_options=_pairs(_given(ctx, values, "planner_opt"), "--planner-opt"),
-        explainer_options=_pairs(_given(ctx, values, "explainer_opt"), "--explainer-opt"),
-        comparator=_given(ctx, values, "comparator") or "cemrs", filter=_given(ctx, values, "filter_") or "threshold",
-        template_dir=_given(ctx, values, "template_dir"), check=not _given(ctx, values, "no_check"),
+        defaults=defaults, planner_options=planner_options, explainer_options=explainer_options,
+        comparator=s.comparator, filter=s.filter, template_dir=s.template_dir, check=not s.no_check,
         allowed_hosts=(*LOOPBACK_NAMES, host) if loopback else ("*",))
 
 
@@ -85,10 +65,9 @@ def build_config(ctx: click.Context, scenario: str | None, db: Path | None, host
 @click.option("--db", type=click.Path(dir_okay=False, path_type=Path),
               help="SQLite database of the sessions (default: SCENARIO's stem + .console.db beside it, "
                    "or cemrs-console.db here).")
-@global_options
-@click.pass_context
-def serve_cmd(ctx: click.Context, scenario: str | None, host: str, port: int, open_browser: bool,
-              db: Path | None, **values: Any) -> None:
+@pass_command_context
+def serve_cmd(cc: CommandContext, scenario: str | None, host: str, port: int, open_browser: bool,
+              db: Path | None) -> None:
     """Serve the operator console for SCENARIO (a file or a built-in name; default sar-1).
 
     \b
@@ -98,10 +77,9 @@ def serve_cmd(ctx: click.Context, scenario: str | None, host: str, port: int, op
     from cemrs_console.app import create_app  # the web stack loads for this command only
     from cemrs_console.server import listen, serve
 
-    config = build_config(ctx, scenario, db, host, values)
-    plugins = ctx.find_root().meta.get("cemrs.plugins")
+    config = build_config(cc, scenario, db, host)
     sock = listen(host, port)
-    app = create_app(config, plugins if isinstance(plugins, Plugins) else None, warm=True)
+    app = create_app(config, cc.plugins, warm=True)
     bound = sock.getsockname()[1]
     shown = f"[{host.strip('[]')}]" if ":" in host else host
     url = f"http://{shown}:{bound}/"

@@ -6,6 +6,8 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from cemrs_core.plugin import DEFAULTS
+
 STUDY_OPERATOR = "person"  # the CSV's operator column for a study run by a person
 
 
@@ -13,11 +15,11 @@ STUDY_OPERATOR = "person"  # the CSV's operator column for a study run by a pers
 class Choices:
     """The plugins and Z a session plans and explains with (each from what is installed)."""
 
-    planner: str = "itags"
-    explainer: str = "cemrs"
-    templates: str = "en"
-    threshold: float = 0.1
-    seed: int = 0
+    planner: str = DEFAULTS.planner
+    explainer: str = DEFAULTS.explainer
+    templates: str = DEFAULTS.templates
+    threshold: float = DEFAULTS.threshold
+    seed: int = DEFAULTS.seed
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -46,8 +48,8 @@ class ConsoleConfig:
     defaults: Choices = field(default_factory=Choices)
     planner_options: dict[str, str] = field(default_factory=dict)
     explainer_options: dict[str, str] = field(default_factory=dict)
-    comparator: str = "cemrs"
-    filter: str = "threshold"
+    comparator: str = DEFAULTS.comparator
+    filter: str = DEFAULTS.filter
     template_dir: Path | None = None
     check: bool = True
     allowed_hosts: tuple[str, ...] = ("*",)

@@ -1,6 +1,6 @@
-"""Warm planner and explainer sessions, shared by every console session of the process.
+"""Warm pipelines (planner, explainer and pack), shared by every console session of the process.
 
-Building a session loads the plugins' objects; the planner then keeps its motion-plan
+Building a pipeline loads the plugins' objects; the planner then keeps its motion-plan
 cache from one call to the next, which is what makes a foil answer take tens of
 milliseconds rather than a fresh process's second. Planners and their caches are not
 made for threads, so every call into a plugin holds one lock (the GIL would serialise
@@ -29,7 +29,7 @@ from cemrs_core.plugin import (
     render_segments,
 )
 
-KEEP = 8  # sessions kept warm; each differs in planner, explainer, pack, Z or seed
+KEEP = 8  # pipelines kept warm; each differs in planner, explainer, pack, Z or seed
 PLANS = 64  # system solutions kept, by planner, seed and D
 
 
@@ -48,7 +48,7 @@ class Engine(Protocol):
 
 
 class Engines:
-    """Sessions by their choices, least recently used dropped first."""
+    """Pipelines by their choices, least recently used dropped first."""
 
     def __init__(self, plugins: Plugins, config: ConsoleConfig) -> None:
         self.plugins = plugins
@@ -63,11 +63,11 @@ class Engines:
                 "template_packs": self.plugins.names("template pack")}
 
     def engine(self, choices: Choices) -> Engine:
-        """The warm session for these choices (an unknown name is a CemrsError naming the choices)."""
-        made: Engine = self._session(choices)
+        """The warm pipeline for these choices (an unknown name is a CemrsError naming the choices)."""
+        made: Engine = self._pipeline(choices)
         return made
 
-    def _session(self, choices: Choices) -> Any:
+    def _pipeline(self, choices: Choices) -> Any:
         with self.lock:
             found = self._warm.get(choices)
             if found is not None:
@@ -86,7 +86,7 @@ class Engines:
 
     def plan(self, choices: Choices, domain: Domain) -> Solution:
         """S for D. A planner gives the same plan for the same D and seed (the CLI's promise),
-        so sessions on one scenario, and an undo back to a D planned before, share it."""
+        so console sessions on one scenario, and an undo back to a D planned before, share it."""
         key = (choices.planner, choices.seed, domain_key(domain))
         with self.lock:
             found = self._plans.get(key)
@@ -104,14 +104,14 @@ class Engines:
 
     def diagnose(self, choices: Choices, domain: Domain, system: Solution, questions: Sequence[Question],
                  budget: int, also: Sequence[Sequence[Question]] = ()) -> tuple[Diagnosis, str | None, list[Segment]]:
-        """The core's diagnosis with this session's planner (``also``: the session's other foils),
-        and its text in the session's pack with the values of D marked (None and no segments
+        """The core's diagnosis with these choices' planner (``also``: the console session's other
+        foils), and its text in their pack with the values of D marked (None and no segments
         when the pack has no ``diagnosis`` template)."""
         with self.lock:
-            session = self._session(choices)
-            result = diagnose(session, domain, system, questions, budget=budget, also=also)
+            pipeline = self._pipeline(choices)
+            result = diagnose(pipeline, domain, system, questions, budget=budget, also=also)
             try:
-                text, segments = render_segments(session.context.renderer, "diagnosis", **result.values(domain))
+                text, segments = render_segments(pipeline.context.renderer, "diagnosis", **result.values(domain))
             except CemrsError:
                 return result, None, []
             return result, text, segments

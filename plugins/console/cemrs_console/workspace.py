@@ -218,14 +218,14 @@ class Workspace:
 
     def _summary(self, e: Explanation) -> dict[str, Any]:
         """What the history shows of an answer without loading it whole."""
-        system = e.system.makespan
-        foil = e.foil_solution.makespan if e.foil_solution is not None else None
+        system_makespan = e.system.makespan
+        foil_makespan = e.foil_solution.makespan if e.foil_solution is not None else None
         try:
             worded = self.engines.question_lines(self.choices, e.foil)
         except CemrsError:  # a pack without a questions template: the plain English form
             worded = "\n".join(q.question() for q in e.foil)
         return {"explainer": e.explainer, "threshold": self.choices.threshold, "templates": self.choices.templates,
-                "feasible": e.feasible, "text": e.text, "worded": worded, "makespans": [system, foil],
+                "feasible": e.feasible, "text": e.text, "worded": worded, "makespans": [system_makespan, foil_makespan],
                 "words": len(e.text.split()), "critical": len(e.critical), "error": None}
 
     def answer(self, n: int) -> dict[str, Any] | None:

@@ -6,8 +6,9 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-TIME_LIMIT = 60.0  # s, the default of ``time_limit``
-MAX_TIME_LIMIT = 86_400.0  # s, as the planners' time_limit
+from cemrs_core.plugin import DEFAULTS
+
+TIME_LIMIT = DEFAULTS.answer_time_limit  # s, the default of ``time_limit``
 
 
 class CemrsOptions(BaseModel):
@@ -19,7 +20,7 @@ class CemrsOptions(BaseModel):
         True, description=("for an infeasible foil, also find the nearest feasible plan that keeps the "
                            "questions and compare it with S (worded in the detailed style)"))
     time_limit: float = Field(
-        TIME_LIMIT, gt=0, le=MAX_TIME_LIMIT,
+        TIME_LIMIT, gt=0, le=DEFAULTS.max_time_limit,
         description=("wall-clock seconds for the whole answer, the planner calls for the foil and the "
                      "nearest plan included: out of time before S' the answer is refused; during the "
                      "nearest plan's search, the nearest found so far"))

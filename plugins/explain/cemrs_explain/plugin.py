@@ -6,13 +6,14 @@ when they are made, the options model when options are validated or listed.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from cemrs_core.plugin import ComparatorSpec, ExplainerSpec, FilterSpec, hookimpl
 
 if TYPE_CHECKING:
     from cemrs_explain.comparator import CemrsComparator
     from cemrs_explain.explainer import CemrsExplainer
+    from cemrs_explain.options import CemrsOptions
     from cemrs_explain.threshold import ThresholdFilter
 
 # The explainer renders only this entry template; how a pack splits it into parts (the
@@ -21,12 +22,11 @@ TEMPLATE = "cemrs_explanation"
 TEMPLATES = (TEMPLATE,)
 
 
-def _explainer(options: Any) -> CemrsExplainer:
+def _explainer(options: CemrsOptions) -> CemrsExplainer:
+    """``options``: validated by the plugin manager against ``CemrsOptions``."""
     from cemrs_explain.explainer import CemrsExplainer
-    from cemrs_explain.options import CemrsOptions
 
-    opts = options if isinstance(options, CemrsOptions) else CemrsOptions.model_validate(options or {})
-    return CemrsExplainer(opts.style, opts.nearest, opts.time_limit)
+    return CemrsExplainer(options.style, options.nearest, options.time_limit)
 
 
 def _comparator() -> CemrsComparator:

@@ -6,10 +6,12 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 
+from cemrs_core.plugin import DEFAULTS
+
 # Upper limits (issue 14): every option stays a finite number a planner can turn into
 # an integer or a time budget; the lower limits are on each field.
 LIMITS: dict[str, float] = {
-    "w_apr": 1e6, "w_nsq": 1e6, "node_budget": 10**7, "goal_nodes": 10**6, "time_limit": 86_400,
+    "w_apr": 1e6, "w_nsq": 1e6, "node_budget": 10**7, "goal_nodes": 10**6, "time_limit": DEFAULTS.max_time_limit,
     "improve_seconds": 3_600, "improve_chains": 16, "default_plan_effort": 10**5, "default_plan_solver": 3_600,
     "scheduler_time_limit": 3_600, "scheduler_resolution": 60, "motion_time_limit": 3_600,
     "motion_restarts": 100, "raster_cells": 10**7, "roadmap_milestones": 10**5,

@@ -7,20 +7,22 @@ point names this one module: the grstapse scenario reader ``itags`` and its comm
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 from cemrs_core.plugin import PlannerSpec, ScenarioReaderSpec, SubcommandSpec, hookimpl
 from cemrs_itags.fileimport.readers import SPEC as READER
 
+if TYPE_CHECKING:  # listing the plugins imports no options model and no planner
+    from cemrs_itags.options import ItagsOptions
+    from cemrs_itags.planner import ItagsPlanner
+
 __all__ = ["cemrs_planners", "cemrs_scenario_readers", "cemrs_subcommands"]
 
 
-def _make(options: Any, seed: int) -> Any:
-    from cemrs_itags.options import ItagsOptions
+def _make(options: ItagsOptions, seed: int) -> ItagsPlanner:
+    """``options``: validated by the plugin manager against ``ItagsOptions``."""
     from cemrs_itags.planner import ItagsPlanner  # OMPL and OR-tools load only when planning
 
-    if not isinstance(options, ItagsOptions):
-        options = ItagsOptions.model_validate(options or {})
     return ItagsPlanner(options, seed)
 
 

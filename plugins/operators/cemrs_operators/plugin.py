@@ -2,31 +2,29 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from cemrs_core.plugin import OperatorSpec, hookimpl
 
 if TYPE_CHECKING:  # every cemrs command loads this module: the operators load when made
     from cemrs_operators.expectant import Expectant
     from cemrs_operators.human import Human
+    from cemrs_operators.options import ExpectantOptions, HumanOptions
 
 
-def _expectant(options: Any, seed: int) -> Expectant:
+# Each factory gets its options validated by the plugin manager against the descriptor's model.
+def _expectant(options: ExpectantOptions, seed: int) -> Expectant:
     from cemrs_operators.expectant import Expectant
-    from cemrs_operators.options import ExpectantOptions
 
     # the expectant operator draws nothing at random: the seed changes nothing
-    opts = options if isinstance(options, ExpectantOptions) else ExpectantOptions()
-    return Expectant(patience=opts.patience, diagnose=opts.diagnose)
+    return Expectant(patience=options.patience, diagnose=options.diagnose)
 
 
-def _human(options: Any, seed: int) -> Human:
+def _human(options: HumanOptions, seed: int) -> Human:
     from cemrs_operators.human import Human
-    from cemrs_operators.options import HumanOptions
 
-    opts = options if isinstance(options, HumanOptions) else HumanOptions()
-    return Human(notice=opts.notice, extraneous=opts.extraneous, seed=seed, patience=opts.patience,
-                 diagnose=opts.diagnose)
+    return Human(notice=options.notice, extraneous=options.extraneous, seed=seed, patience=options.patience,
+                 diagnose=options.diagnose)
 
 
 @hookimpl

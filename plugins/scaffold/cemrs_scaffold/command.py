@@ -8,7 +8,6 @@ from typing import Any
 
 import click
 
-from cemrs_core.app import global_options
 from cemrs_core.plugin import CemrsError
 from cemrs_scaffold.generate import KINDS, check_directory, check_name, write
 
@@ -28,8 +27,7 @@ class _Kind(click.Choice):
 @click.argument("name")
 @click.argument("directory", metavar="[DIR]", required=False, type=click.Path(path_type=Path))
 @click.option("--force", is_flag=True, help="Write into DIR even if it is not empty (replacing the skeleton's files).")
-@global_options
-def new_plugin_cmd(kind: str, name: str, directory: Path | None, force: bool, **_: Any) -> None:
+def new_plugin_cmd(kind: str, name: str, directory: Path | None, force: bool) -> None:
     """Write a skeleton KIND plugin called NAME into DIR (default ./cemrs-NAME).
 
     KIND is planner, explainer or templates. NAME names the plugin, its entry point and

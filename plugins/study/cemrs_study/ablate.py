@@ -27,11 +27,11 @@ from typing import Any
 
 import click
 
-from cemrs_core.app import Plugins, RunRow, global_options
-from cemrs_core.plugin import CemrsError, write_atomic
+from cemrs_core.app import CommandContext, RunRow, pass_command_context
+from cemrs_core.plugin import DEFAULTS, CemrsError, write_atomic
 from cemrs_study import runner
-from cemrs_study.cliutil import drop_params, group_value, output_folder
-from cemrs_study.commands import UNSUPPORTED, file_specs
+from cemrs_study.cliutil import check_workers, output_folder, refuse_unsupported
+from cemrs_study.commands import file_specs
 from cemrs_study.knee import find_knee
 from cemrs_study.summary import fixed_pct, injected, rnd
 
@@ -98,7 +98,8 @@ def table(doc: dict[str, Any]) -> str:
 
 
 def run_ablation(out: Path, *, explainer: str, operator: str, seeds: int, zs: Sequence[float],
-                 budget: int = 20, planner: str = "itags", first_seed: int = 0, scenarios: Sequence[str] = (),
+                 budget: int = runner.BUDGET, planner: str = DEFAULTS.planner, first_seed: int = 0,
+                 scenarios: Sequence[str] = (),
                  study: bool = True, scheduler: str | None = None,
                  workers: int | None = None, in_process: bool = False, progress: bool = True,
                  run_many: RunMany | None = None) -> tuple[dict[str, Any], list[Path]]:
@@ -130,24 +131,18 @@ def check_zs(zs: Sequence[float]) -> tuple[float, ...]:
     return out
 
 
-def _option(ctx: click.Context, values: dict[str, Any], name: str) -> Any:
-    """A global option given after the command, else before it, else None."""
-    value = values.get(name)
-    return value if value not in (None, ()) else group_value(ctx, name)
-
-
 @click.command("ablate-z")
 @click.argument("scenarios", nargs=-1, metavar="[SCENARIO]...")
 @click.option("--study", "study", is_flag=True,
               help="Play the paper's six study scenario types (the default when no SCENARIO is given).")
 @click.option("--explainer", "explainer_", default=None, metavar="NAME", help="Explainer whose Z is swept "
-              "(default: cemrs).")
+              f"(default: {DEFAULTS.explainer}).")
 @click.option("--operator", default="expectant", show_default=True, metavar="NAME", help="Simulated operator plugin.")
 @click.option("--seeds", default=3, show_default=True, type=click.IntRange(min=1),
               help="Seeds per scenario type and Z: 0 .. N-1, or from --seed on.")
 @click.option("-Z", "--z", "zs", multiple=True, type=click.FloatRange(min=0), metavar="Z",
               help=f"A value of Z to try (repeatable; default {', '.join(f'{z:g}' for z in DEFAULT_ZS)}).")
-@click.option("--budget", default=20, show_default=True, type=click.IntRange(min=1),
+@click.option("--budget", default=runner.BUDGET, show_default=True, type=click.IntRange(min=1),
               help="Foils an operator may ask in one run.")
 @click.option("-o", "--output", "out", required=True, type=click.Path(file_okay=False, path_type=Path),
               help="Folder for runs.csv, ablation.json and ablation.png; a sweep there resumes.")
@@ -155,11 +150,10 @@ def _option(ctx: click.Context, values: dict[str, Any], name: str) -> Any:
 @click.option("--workers", default=None, type=click.IntRange(min=1),
               help="Worker processes of the local cluster (default: CPUs).")
 @click.option("--in-process", is_flag=True, help="Run serially in this process, without Dask.")
-@global_options
-@click.pass_context
-def ablate_z_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, explainer_: str | None,
+@pass_command_context
+def ablate_z_cmd(cc: CommandContext, scenarios: tuple[str, ...], study: bool, explainer_: str | None,
                  operator: str, seeds: int, zs: tuple[float, ...], budget: int, out: Path, scheduler: str | None,
-                 workers: int | None, in_process: bool, **values: Any) -> None:
+                 workers: int | None, in_process: bool) -> None:
     """Sweep the critical-factor threshold Z and find the knee of the explanations' length;
     writes OUTPUT/runs.csv, ablation.json and ablation.png and prints the sweep.
 
@@ -167,37 +161,29 @@ def ablate_z_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, ex
     cemrs ablate-z --study --explainer cemrs --operator expectant --seeds 5 -o ablation/
     cemrs ablate-z scenarios/study-2.yaml --seeds 1 --z 0 --z 0.1 --z 0.3 -o ablation/ --in-process
     """
-    for name, flag in UNSUPPORTED.items():
-        if _option(ctx, values, name) not in (None, (), False):
-            raise CemrsError(f"ablate-z: {flag} is not supported; every run uses the plugins' defaults")
-    if group_value(ctx, "threshold") is not None:
+    refuse_unsupported(cc, "ablate-z")
+    if "threshold" in cc.given:  # before the command: after it, -Z is this command's own --z
         raise CemrsError("ablate-z sweeps Z itself: give the values after the command, --z 0 --z 0.1 ...")
-    if scheduler is not None and (in_process or workers is not None):
-        raise CemrsError("--scheduler runs on that scheduler's workers; give no --in-process or --workers with it")
-    if in_process and workers is not None:
-        raise CemrsError("--workers is for the local Dask cluster; give no --in-process with it")
-    explainer = explainer_ or group_value(ctx, "explainer") or "cemrs"
-    planner = _option(ctx, values, "planner") or "itags"
-    plugins = ctx.find_root().meta.get("cemrs.plugins")
-    if not isinstance(plugins, Plugins):
-        plugins = Plugins.load()
+    check_workers(scheduler, workers, in_process)
+    s = cc.settings
+    explainer = explainer_ or s.explainer
+    planner = s.planner
+    plugins = cc.plugins
     # unknown names are one error now, not a failed row in every run
     plugins.planner_spec(planner)
     plugins.explainer_spec(explainer)
     plugins.operator_spec(operator)
     doc, paths = run_ablation(out, explainer=explainer, operator=operator, seeds=seeds, zs=check_zs(zs),
-                              budget=budget, planner=planner, first_seed=_option(ctx, values, "seed") or 0,
+                              budget=budget, planner=planner, first_seed=s.seed,
                               scenarios=scenarios, study=study or not scenarios, scheduler=scheduler,
                               workers=workers, in_process=in_process)
     failed = sum(p["failed"] for p in doc["points"])
     if failed:
         click.echo(f"cemrs: warning: {failed} runs failed (column error of runs.csv)", err=True)
-    if _option(ctx, values, "format_") == "json":
+    if s.format == "json":
         click.echo(json.dumps(doc, sort_keys=True, indent=2))
     else:
         click.echo(table(doc))
     for path in paths:
         click.echo(f"cemrs: wrote {path}", err=True)
 
-
-drop_params(ablate_z_cmd, "explainer", "threshold")  # this command's own --explainer and -Z replace them

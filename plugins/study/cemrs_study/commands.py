@@ -1,48 +1,26 @@
 """``cemrs study``: simulated operators check scenarios with each explainer; runs.csv and a report.
 
-The command takes several ``--explainer`` and ``-Z`` values, so it drops the global
-single-valued ones from itself and defines its own (repeatable); ``cemrs --explainer X
-study`` still works and means ``study --explainer X``. The global options a run cannot
-honour (each run uses the plugins' default comparator, filter, templates and options) are
-refused rather than ignored, and left out of ``--help``; ``--format`` and ``--no-timings``
-do not apply (the study writes files, not a result on stdout).
+The command takes several ``--explainer`` and ``-Z`` values and a first ``--seed``, so it
+defines its own (repeatable) ones and the core adds no global one of those flags; ``cemrs
+--explainer X study`` still works and means ``study --explainer X``. The global options a
+run cannot honour (each run uses the plugins' default comparator, filter, templates and
+options) are refused rather than ignored, and left out of ``--help`` (the ``listed_options``
+of its descriptor); ``--format`` and ``--no-timings`` do not apply (the study writes files,
+not a result on stdout).
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
 
 import click
 
-from cemrs_core.app import Plugins, global_options, load_with_truth, parse_ref
-from cemrs_core.plugin import CemrsError
-from cemrs_study.cliutil import drop_params, group_value, output_folder
+from cemrs_core.app import CommandContext, load_with_truth, parse_ref, pass_command_context
+from cemrs_core.plugin import DEFAULTS, CemrsError
+from cemrs_study.cliutil import check_workers, output_folder, refuse_unsupported
 from cemrs_study.report import write_report
-from cemrs_study.runner import RunSpec, run_many, study_specs
-
-# The global options a study takes: its own --explainer, -Z and --seed replace three of them,
-# and --format and --no-timings do not apply (it prints no result). Every other one (the
-# comparator, filter, templates, plugin options, ...) a run could not honour, so it is refused.
-TAKEN = ("planner", "explainer", "threshold", "seed", "debug", "format_", "no_timings")
-
-
-def _global_params() -> list[click.Parameter]:
-    @global_options
-    def probe(**_: Any) -> None: ...
-
-    return click.command()(probe).params
-
-
-# global option (parameter name) -> its flag, for those a study run does not take
-UNSUPPORTED = {p.name: max(p.opts, key=len) for p in _global_params() if p.name and p.name not in TAKEN}
-
-
-def _option(ctx: click.Context, values: dict[str, Any], name: str) -> Any:
-    """A global option given after the command, else before it, else None (the later one wins)."""
-    value = values.get(name)
-    return value if value not in (None, ()) else group_value(ctx, name)
+from cemrs_study.runner import BUDGET, RunSpec, run_many, study_specs
 
 
 def file_specs(scenarios: tuple[str, ...], explainers: list[str], operators: list[str], seeds: range,
@@ -62,14 +40,15 @@ def file_specs(scenarios: tuple[str, ...], explainers: list[str], operators: lis
 @click.option("--study", "study", is_flag=True,
               help="Run the paper's six study scenario types (type i: sar-i with the i-th error tuple).")
 @click.option("--explainer", "explainers", multiple=True, metavar="NAME[:K=V,...]",
-              help="Explainer to compare (repeatable; default: cemrs), with options: cemrs:style=paper.")
+              help=f"Explainer to compare (repeatable; default: {DEFAULTS.explainer}), with options: "
+                   "cemrs:style=paper.")
 @click.option("--operator", "operators", multiple=True, required=True, metavar="NAME[:K=V,...]",
               help="Simulated operator plugin (repeatable), e.g. expectant or expectant:diagnose=false.")
 @click.option("--seeds", type=click.IntRange(min=1), default=10, show_default=True,
               help="Seeds per scenario, explainer, operator and Z: 0 .. N-1, or from --seed on.")
 @click.option("-Z", "--threshold", "thresholds", type=click.FloatRange(min=0), multiple=True, metavar="Z",
-              help="Critical-factor threshold Z (repeatable; default: 0.1).")
-@click.option("--budget", type=click.IntRange(min=1), default=20, show_default=True,
+              help=f"Critical-factor threshold Z (repeatable; default: {DEFAULTS.threshold:g}).")
+@click.option("--budget", type=click.IntRange(min=1), default=BUDGET, show_default=True,
               help="Foils an operator may ask in one run.")
 @click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path), required=True,
               help="Folder for runs.csv and the report; a study there resumes.")
@@ -78,12 +57,10 @@ def file_specs(scenarios: tuple[str, ...], explainers: list[str], operators: lis
 @click.option("--in-process", is_flag=True, help="Run serially in this process, without Dask.")
 @click.option("--seed", "first_seed", type=click.IntRange(0, 2**31 - 1), default=None,
               help="First seed (default 0): the runs use seeds S .. S+N-1.")
-@global_options
-@click.pass_context
-def study_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, explainers: tuple[str, ...],
+@pass_command_context
+def study_cmd(cc: CommandContext, scenarios: tuple[str, ...], study: bool, explainers: tuple[str, ...],
               operators: tuple[str, ...], seeds: int, thresholds: tuple[float, ...], budget: int, output: Path,
-              scheduler: str | None, workers: int | None, in_process: bool, first_seed: int | None,
-              **values: Any) -> None:
+              scheduler: str | None, workers: int | None, in_process: bool, first_seed: int | None) -> None:
     """Simulated operators check scenarios with each explainer's help; writes OUTPUT/runs.csv
     and the report.
 
@@ -91,23 +68,16 @@ def study_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, expla
     cemrs study --study --explainer cemrs --explainer cmaoe --operator expectant --seeds 10 -o out/
     cemrs study scenarios/study-2.yaml --operator expectant --seeds 2 -o out/ --in-process
     """
-    for name, flag in UNSUPPORTED.items():
-        if _option(ctx, values, name) not in (None, (), False):
-            raise CemrsError(f"study: {flag} is not supported; every run uses the plugins' defaults")
+    refuse_unsupported(cc, "study")
     if not study and not scenarios:
         raise CemrsError("give --study or scenario files (with truth: blocks, as cemrs corrupt writes)")
-    if scheduler is not None and (in_process or workers is not None):
-        raise CemrsError("--scheduler runs on that scheduler's workers; give no --in-process or --workers with it")
-    if in_process and workers is not None:
-        raise CemrsError("--workers is for the local Dask cluster; give no --in-process with it")
-    chosen = list(dict.fromkeys(explainers or (group_value(ctx, "explainer") or "cemrs",)))
-    given_z = group_value(ctx, "threshold")
-    zs = list(dict.fromkeys(thresholds or (0.1 if given_z is None else given_z,)))
-    planner = _option(ctx, values, "planner") or "itags"
-    first = first_seed if first_seed is not None else group_value(ctx, "seed") or 0
-    plugins = ctx.find_root().meta.get("cemrs.plugins")
-    if not isinstance(plugins, Plugins):
-        plugins = Plugins.load()
+    check_workers(scheduler, workers, in_process)
+    given = cc.settings  # the global --explainer, -Z and --seed, given before the command, are defaults here
+    chosen = list(dict.fromkeys(explainers or (given.explainer,)))
+    zs = list(dict.fromkeys(thresholds or (given.threshold,)))
+    planner = given.planner
+    first = first_seed if first_seed is not None else given.seed
+    plugins = cc.plugins
     # unknown names are one error now, not a failed row in every run
     plugins.planner_spec(planner)
     for e in chosen:  # options are checked too: "cemrs:style=paper" is the explainer with an option
@@ -133,8 +103,3 @@ def study_cmd(ctx: click.Context, scenarios: tuple[str, ...], study: bool, expla
     for path in write_report(output, rows):
         click.echo(f"cemrs: wrote {path}", err=True)
 
-
-drop_params(study_cmd, "explainer", "threshold", "seed")  # this command's own take several values, or a first seed
-for _param in study_cmd.params:  # still read (to refuse them in one line), but not offered in --help
-    if isinstance(_param, click.Option) and _param.name in UNSUPPORTED.keys() | {"format_", "no_timings"}:
-        _param.hidden = True

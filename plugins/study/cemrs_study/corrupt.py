@@ -19,11 +19,10 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 import click
 
-from cemrs_core.app import Truth, global_options, load_with_truth
+from cemrs_core.app import CommandContext, Truth, load_with_truth, pass_command_context
 from cemrs_core.plugin import (
     CemrsError,
     Domain,
@@ -35,7 +34,6 @@ from cemrs_core.plugin import (
     value_of,
     with_value,
 )
-from cemrs_study.cliutil import drop_params, group_value
 
 # The factors a wrong amount or speed is scaled by: halves and quarters, doubles and triples,
 # large enough that the changed value matters to a plan and none of them leaves it as it was.
@@ -144,18 +142,17 @@ def _counts(truth: Truth) -> str:
 @click.option("--study", "study_dir", type=click.Path(file_okay=False, path_type=Path), metavar="DIR",
               help="Write the six study scenario types to DIR/study-1.yaml ... study-6.yaml.")
 @click.option("--force", is_flag=True, help="Overwrite files that exist.")
-@global_options
-@click.pass_context
-def corrupt_cmd(ctx: click.Context, scenario: str | None, robot_errors: int, task_errors: int, speed_errors: int,
-                seed_: int | None, output: Path | None, study_dir: Path | None, force: bool, **_: Any) -> None:
+@pass_command_context
+def corrupt_cmd(cc: CommandContext, scenario: str | None, robot_errors: int, task_errors: int, speed_errors: int,
+                seed_: int | None, output: Path | None, study_dir: Path | None, force: bool) -> None:
     """Inject errors into SCENARIO (a file or a built-in name), recording the true values.
 
     \b
     cemrs corrupt sar-2 --robot-errors 3 --task-errors 1 --speed-errors 1 --seed 7 -o wrong.yaml
     cemrs corrupt --study scenarios/ --seed 7
     """
-    given = group_value(ctx, "seed")
-    seed = seed_ if seed_ is not None else given if given is not None else 0
+    # this command's --seed seeds the injection; the global one, given before the command, too
+    seed = seed_ if seed_ is not None else cc.settings.seed
     if study_dir is not None:
         if scenario is not None or output is not None or robot_errors or task_errors or speed_errors:
             raise CemrsError("--study writes the six study scenarios; give no SCENARIO, -o or error counts with it")
@@ -175,5 +172,3 @@ def corrupt_cmd(ctx: click.Context, scenario: str | None, robot_errors: int, tas
     write(domain, truth, output)
     click.echo(f"cemrs: wrote {output} ({_counts(truth)}, seed {seed})", err=True)
 
-
-drop_params(corrupt_cmd, "seed")  # this command's --seed seeds the injection, not motion planning

@@ -27,10 +27,11 @@ from pathlib import Path
 from typing import Any
 
 from cemrs_core.app import COLUMNS, Plugins, RunRow, Truth, load_with_truth, parse_ref, run_operator
-from cemrs_core.plugin import CemrsError
+from cemrs_core.plugin import DEFAULTS, CemrsError
 from cemrs_study.corrupt import STUDY_ERRORS, corrupted, study_base
 from cemrs_study.progress import RunProgress
 
+BUDGET = 20  # foils an operator may ask in one run, unless told
 EXTRA_COLUMNS = ("planner", "budget")
 CSV_COLUMNS = (*COLUMNS, *EXTRA_COLUMNS)
 
@@ -49,9 +50,9 @@ class RunSpec:
     explainer: str
     operator: str
     seed: int
-    threshold: float = 0.1
-    planner: str = "itags"
-    budget: int = 20  # foils per run
+    threshold: float = DEFAULTS.threshold
+    planner: str = DEFAULTS.planner
+    budget: int = BUDGET  # foils per run
 
     @property
     def key(self) -> Key:
@@ -65,7 +66,8 @@ def _z(threshold: float) -> float:
 
 
 def study_specs(explainers: Iterable[str], operators: Iterable[str], seeds: int,
-                thresholds: Iterable[float] = (0.1,), budget: int = 20, planner: str = "itags") -> list[RunSpec]:
+                thresholds: Iterable[float] = (DEFAULTS.threshold,), budget: int = BUDGET,
+                planner: str = DEFAULTS.planner) -> list[RunSpec]:
     """The paper's six study scenario types (type i: sar-i with the i-th error tuple), for
     every explainer, operator, Z and seed 0 .. seeds-1; sorted."""
     explainers, operators, thresholds = list(explainers), list(operators), list(thresholds)
@@ -77,7 +79,7 @@ def study_specs(explainers: Iterable[str], operators: Iterable[str], seeds: int,
 
 
 # --- one run ------------------------------------------------------------------------
-# Kept per process: a Dask worker loads the plugins once and keeps each session's planner,
+# Kept per process: a Dask worker loads the plugins once and keeps each pipeline's planner,
 # with its motion-plan cache, warm from one run to the next. Planning depends only on its
 # input and seed, so a warm cache changes how fast a run is, never its result.
 @functools.cache
@@ -86,7 +88,7 @@ def _plugins() -> Plugins:
 
 
 @functools.cache
-def _session(planner: str, explainer: str, threshold: float) -> Any:
+def _pipeline(planner: str, explainer: str, threshold: float) -> Any:
     name, options = parse_ref(explainer, "explainer")  # "cemrs:style=paper": an explainer with options
     return _plugins().pipeline(planner, name, explainer_options=options, threshold=threshold)
 
@@ -98,8 +100,8 @@ def operator_of(ref: str, seed: int) -> Any:
 
 
 def clear_caches() -> None:
-    """Forget this process's plugins and sessions (after installing or registering a plugin)."""
-    _session.cache_clear()
+    """Forget this process's plugins and pipelines (after installing or registering a plugin)."""
+    _pipeline.cache_clear()
     _plugins.cache_clear()
 
 
@@ -119,9 +121,9 @@ def run_one(spec: RunSpec) -> RunRow:
         domain, truth = scenario_of(spec)
         groups = [e.group for e in truth.injected()]
         counts = (groups.count("robot"), groups.count("task"), groups.count("speed"))
-        session = _session(spec.planner, spec.explainer, spec.threshold)
+        pipeline = _pipeline(spec.planner, spec.explainer, spec.threshold)
         operator = operator_of(spec.operator, spec.seed)
-        result = run_operator(session, operator, domain, truth, budget=spec.budget)
+        result = run_operator(pipeline, operator, domain, truth, budget=spec.budget)
     except Exception as exc:  # recorded in the row; the other runs go on
         return failed_row(spec, exc, counts)
     return RunRow.of(result.score, scenario=spec.scenario, kind=spec.kind, explainer=spec.explainer,

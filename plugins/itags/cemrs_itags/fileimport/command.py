@@ -1,4 +1,5 @@
-"""``cemrs import-itags``: the itags reader's own command (registered by ``cemrs_subcommands``)."""
+"""``cemrs import-itags``: the itags reader's own command (registered by ``cemrs_subcommands``;
+the core adds the global options, which it does not read)."""
 
 from __future__ import annotations
 
@@ -7,7 +8,6 @@ from typing import Any
 
 import click
 
-from cemrs_core.app import global_options
 from cemrs_itags.fileimport.readers import SPEC
 
 
@@ -17,9 +17,7 @@ from cemrs_itags.fileimport.readers import SPEC
 @click.option("--map", "map_", type=click.Path(path_type=Path), help="ROS map_server YAML for the problem's pgm map.")
 @click.option("--traits", default=None, help="Names for the traits, by position: a,b,c.")
 @click.option("--force", is_flag=True, help="Overwrite OUTPUT when it exists.")
-@global_options
-def import_itags_cmd(problem: Path, output: Path | None, map_: Path | None, traits: str | None, force: bool,
-                     **_: Any) -> None:
+def import_itags_cmd(problem: Path, output: Path | None, map_: Path | None, traits: str | None, force: bool) -> None:
     """Convert an ITAGS (grstapse) problem file into a cemrs scenario."""
     from cemrs_core.plugin import check_target, save_scenario, scenario_yaml
 
