@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # the models load with the command that prints them, not with the CLI
@@ -16,7 +17,7 @@ if TYPE_CHECKING:  # the models load with the command that prints them, not with
 TIMING_KEYS = ("plan_seconds", "explain_seconds")
 
 
-def _stats(stats: dict[str, Any], no_timings: bool) -> dict[str, Any]:
+def _stats(stats: Mapping[str, Any], no_timings: bool) -> dict[str, Any]:
     if not no_timings:
         return dict(stats)
     return {k: v for k, v in stats.items() if not k.endswith("_seconds")}

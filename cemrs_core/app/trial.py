@@ -85,26 +85,26 @@ def changes_plan(planner: Planner, true_domain: Domain, corrupted: Domain,
     return changing, costly
 
 
-def _consult(session: Pipeline, domain: Domain, system: Solution, ask: Consult) -> Answer:
+def _consult(pipeline: Pipeline, domain: Domain, system: Solution, ask: Consult) -> Answer:
     """A diagnosis as the operator reads it: the text, and the values of D it names."""
-    result = diagnose(session, domain, system, list(ask.questions), budget=DIAGNOSE_BUDGET, checks=0)
-    text = session.context.renderer.render("diagnosis", **result.values(domain)) if session.context else ""
+    result = diagnose(pipeline, domain, system, list(ask.questions), budget=DIAGNOSE_BUDGET, checks=0)
+    text = pipeline.context.renderer.render("diagnosis", **result.values(domain)) if pipeline.context else ""
     named = [c.entry for k in result.shown for c in k.changes]
     return Answer("diagnose", ask.questions, text, bool(result.shown), None, (), tuple(reveal(domain, named)))
 
 
-def run_operator(session: Pipeline, operator: Operator, corrupted: Domain, truth: Truth,
+def run_operator(pipeline: Pipeline, operator: Operator, corrupted: Domain, truth: Truth,
                  budget: int = 20, count_changing: bool = True) -> RunResult:
     """Play one scenario to the end; ``budget`` caps the foils asked (the study's patience).
     ``count_changing`` scores which injected errors change S (a plan or two per error)."""
     true_domain = truth.domain(corrupted)
-    changing, costly = changes_plan(session.planner, true_domain, corrupted, truth.injected()) \
+    changing, costly = changes_plan(pipeline.planner, true_domain, corrupted, truth.injected()) \
         if count_changing else (None, None)
     domain = corrupted
-    system = session.plan(domain)
+    system = pipeline.plan(domain)
     sight = Sight.of(domain, system)
     log: list[dict[str, Any]] = []
-    said_right = bool(operator.begin(true_domain, sight, session.planner))
+    said_right = bool(operator.begin(true_domain, sight, pipeline.planner))
     log.append({"step": "assess", "looks_right": said_right})
     repairs: list[RepairMade] = []
     answers: list[Answer] = []
@@ -117,7 +117,7 @@ def run_operator(session: Pipeline, operator: Operator, corrupted: Domain, truth
         foils += 1
         if isinstance(questions, Consult):
             try:
-                answer = _consult(session, domain, system, questions)
+                answer = _consult(pipeline, domain, system, questions)
             except CemrsError as exc:  # a foil diagnose refuses (it asks nothing new) still costs one
                 log.append({"step": "diagnose", "questions": [q.model_dump() for q in questions.questions],
                             "error": str(exc)})
@@ -130,7 +130,7 @@ def run_operator(session: Pipeline, operator: Operator, corrupted: Domain, truth
             answer = Answer("plan", tuple(questions), "", False, None, tuple(system.causes), sight.revealed)
         else:
             try:
-                answer = Answer.of(session.explain(domain, system, list(questions)))
+                answer = Answer.of(pipeline.explain(domain, system, list(questions)))
             except CemrsError as exc:  # a question the explainer refuses still costs a foil
                 log.append({"step": "foil", "questions": [q.model_dump() for q in questions], "error": str(exc)})
                 continue
@@ -151,7 +151,7 @@ def run_operator(session: Pipeline, operator: Operator, corrupted: Domain, truth
             log.append({"step": "repair", "entry": entry.path, "before": before, "after": float(repair.value)})
             changed = True
         if changed:
-            system = session.plan(domain)
+            system = pipeline.plan(domain)
             sight = Sight.of(domain, system)
     believed = bool(operator.verdict(sight))
     log.append({"step": "verdict", "believes_right": believed})

@@ -121,6 +121,7 @@ class _Derive:
 
     def __init__(self, domain: Domain, system: Solution, e: Explanation, threshold: float | None) -> None:
         self.d, self.system, self.e, self.threshold = domain, system, e, threshold
+        self._carried: dict[str, Solution] = {}  # each solution of details[of], read once
         self.speed = {r.name: domain.robot_types[r.type].speed for r in domain.robots}
         self._measures: dict[str, Callable[[Solution, str | None], float]] = {
             "makespan": lambda s, _: self.makespan(s),
@@ -172,10 +173,14 @@ class _Derive:
             if self.e.foil_solution is None:
                 raise _Unknown("the explanation has no S'")
             return self.e.foil_solution
-        extra = self.e.details.get(of or "") if of else None
-        if not isinstance(extra, dict) or not isinstance(extra.get("solution"), dict):
+        if not of:
             raise _Unknown(f"the explanation carries no solution '{of}'")
-        return Solution.model_validate(extra["solution"])
+        if of not in self._carried:
+            carried = self.e.carried(of)
+            if carried is None or carried.solution is None:
+                raise _Unknown(f"the explanation carries no solution '{of}'")
+            self._carried[of] = carried.solution
+        return self._carried[of]
 
     def foil_allocation(self) -> dict[str, list[str]]:
         """A': the questions applied to A in order (orders do not change it)."""

@@ -6,7 +6,7 @@ problem reference): coverage, precedence and asked orders, routes that do not ma
 allocation, legs that do not join the robot's locations or do not fit between its tasks,
 paths that enter an obstacle or are shorter than the straight line, and start, finish,
 task and robot times that are not what the semantics give for the returned path lengths.
-An infeasible solution must name at least one cause. The session runs it on every
+An infeasible solution must name at least one cause. The pipeline runs it on every
 planner's output (``--no-check`` skips it); planner authors call it from their tests.
 """
 

@@ -27,6 +27,13 @@ def relative_change(system: float, foil: float) -> float:
     return (foil - system) / system
 
 
+def exceeds(change: float | None, threshold: float) -> bool:
+    """Z's meaning, written once: a change is critical when its size is beyond Z, strictly
+    (an infinite one always is); no relative change at all (an allocation, a comparator's
+    non-numeric difference) is a difference in itself."""
+    return change is None or abs(change) > threshold
+
+
 class Factor(BaseModel):
     """One way S' differs from S (``system`` and ``foil`` are the values compared).
 
@@ -147,7 +154,8 @@ class Claim(BaseModel):
     ``value`` is the number as the explainer computed it, before a template formats it
     (seconds, metres, fractions, the domain's units). ``of`` names the solution it is
     about: ``system`` (S), ``foil`` (S', or A' for ``provided``), or another name whose
-    solution the explanation carries as ``details[of]["solution"]`` (CE-MRS: ``nearest``).
+    solution the explanation carries as ``details[of]["solution"]`` (CE-MRS: ``nearest``;
+    ``Explanation.carried``).
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -174,6 +182,16 @@ class Segment(BaseModel):
         return {"text": self.text} if self.entry is None else {"text": self.text, "entry": self.entry}
 
 
+class Carried(BaseModel):
+    """``details[of]`` for a claim's ``of`` besides S and S' (CE-MRS: ``nearest``), as
+    ``cemrs_core.app.verify`` reads it: the ``solution`` carried there (None when there is
+    none). The explainer's other keys pass through untyped; the JSON is the explainer's dict."""
+
+    model_config = ConfigDict(extra="allow", frozen=True)
+
+    solution: Solution | None = None
+
+
 class Explanation(BaseModel):
     """What an explainer answers to a foil: S', its feasibility, the factors and the text."""
 
@@ -197,3 +215,8 @@ class Explanation(BaseModel):
     @property
     def critical(self) -> list[Factor]:
         return [f for f in self.factors if f.critical]
+
+    def carried(self, of: str) -> Carried | None:
+        """``details[of]`` read as a ``Carried`` (None when it is not a mapping)."""
+        extra = self.details.get(of)
+        return Carried.model_validate(extra) if isinstance(extra, dict) else None

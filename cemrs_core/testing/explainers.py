@@ -16,25 +16,26 @@ import warnings
 from collections.abc import Sequence
 from typing import Any
 
+import cemrs_core.testing.picks as picks
 from cemrs_core.app.manager import Plugins
 from cemrs_core.app.output import explain_json, question_lines
 from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.base.defaults import DEFAULTS
 from cemrs_core.model.domain import Domain
 from cemrs_core.model.explanation import Explanation
 from cemrs_core.model.questions import Order, Question
 from cemrs_core.model.solution import Solution
 from cemrs_core.plugin.templates import JinjaRenderer
 from cemrs_core.scenarios.loader import load_scenario
-from cemrs_core.testing import picks
 
 SCENARIO = "sar-1"
 
 
-def _session(explainer: str, planner: str, templates: str) -> Pipeline:
+def _pipeline(explainer: str, planner: str, templates: str) -> Pipeline:
     return Plugins.load().pipeline(planner=planner, explainer=explainer, templates=templates)
 
 
-def _foils(domain: Domain, system: Solution) -> dict[str, Question]:
+def _questions(domain: Domain, system: Solution) -> dict[str, Question]:
     pair = picks.unrelated_pair(domain, system)
     assert pair is not None, f"{domain.name}: no two tasks the network leaves unordered"
     return {"why_not": picks.why_not(domain, system), "why": picks.why(domain, system),
@@ -42,19 +43,19 @@ def _foils(domain: Domain, system: Solution) -> dict[str, Question]:
             "infeasible": picks.infeasible(domain, system)}
 
 
-def _answer(session: Pipeline, domain: Domain, system: Solution, foil: Question, what: str) -> dict[str, Any]:
-    """Explain one foil; the explanation's JSON document (without wall-clock times)."""
-    result = session.explain(domain, system, [foil])
+def _answer(pipeline: Pipeline, domain: Domain, system: Solution, question: Question, what: str) -> dict[str, Any]:
+    """Explain a foil of one question; the explanation's JSON document (without wall-clock times)."""
+    result = pipeline.explain(domain, system, [question])
     assert isinstance(result, Explanation), f"{what}: returned {type(result).__name__}, not an Explanation"
     assert isinstance(result.text, str) and result.text.strip(), f"{what}: the explanation has no text"
-    threshold = session.context.threshold if session.context is not None else 0.1
-    document = explain_json(SCENARIO, session.planner_name, threshold, result, True)
+    threshold = pipeline.context.threshold if pipeline.context is not None else DEFAULTS.threshold
+    document = explain_json(SCENARIO, pipeline.planner_name, threshold, result, True)
     json.dumps(document, allow_nan=False)  # raises for anything a JSON reader cannot take
     return document
 
 
 class _Shared:
-    """One session and S per contract class, made on first use."""
+    """One pipeline and S per contract class, made on first use."""
 
     def __init__(self, explainer: str, planner: str, templates: str) -> None:
         self.args = (explainer, planner, templates)
@@ -62,13 +63,14 @@ class _Shared:
 
     def get(self) -> tuple[Pipeline, Domain, Solution]:
         if self.made is None:
-            session = _session(*self.args)
+            pipeline = _pipeline(*self.args)
             domain = load_scenario(SCENARIO)
-            self.made = (session, domain, session.plan(domain))
+            self.made = (pipeline, domain, pipeline.plan(domain))
         return self.made
 
 
-def explainer_contract(explainer: str, *, planner: str = "itags", templates: str = "en") -> type:
+def explainer_contract(explainer: str, *, planner: str = DEFAULTS.planner,
+                       templates: str = DEFAULTS.templates) -> type:
     """A pytest test class checking an installed explainer on foils of every kind."""
     shared = _Shared(explainer, planner, templates)
 
@@ -76,19 +78,19 @@ def explainer_contract(explainer: str, *, planner: str = "itags", templates: str
         __test__ = True
 
         def test_answers_every_kind_of_foil_with_text(self) -> None:
-            session, domain, system = shared.get()
-            for kind, foil in _foils(domain, system).items():
-                document = _answer(session, domain, system, foil, f"{explainer} on {kind} foil {foil!r}")
+            pipeline, domain, system = shared.get()
+            for kind, question in _questions(domain, system).items():
+                document = _answer(pipeline, domain, system, question, f"{explainer} on {kind} foil {question!r}")
                 if kind == "infeasible":
-                    assert document["feasible"] is False, f"{explainer}: {foil!r} cannot be met, yet feasible"
+                    assert document["feasible"] is False, f"{explainer}: {question!r} cannot be met, yet feasible"
 
         def test_the_same_foil_gives_the_same_answer(self) -> None:
-            session, domain, system = shared.get()
-            for kind, foil in _foils(domain, system).items():
+            pipeline, domain, system = shared.get()
+            for kind, question in _questions(domain, system).items():
                 if kind in ("why_not", "infeasible"):
-                    once = _answer(session, domain, system, foil, kind)
-                    fresh = _session(explainer, planner, templates)
-                    again = _answer(fresh, domain, fresh.plan(domain), foil, kind)
+                    once = _answer(pipeline, domain, system, question, kind)
+                    fresh = _pipeline(explainer, planner, templates)
+                    again = _answer(fresh, domain, fresh.plan(domain), question, kind)
                     # stats say how the planner got there (its process-wide path cache hits
                     # differ in one process); the answer itself must not differ
                     once.pop("stats"), again.pop("stats")
@@ -98,7 +100,8 @@ def explainer_contract(explainer: str, *, planner: str = "itags", templates: str
     return ExplainerContract
 
 
-def template_pack_contract(pack: str, *, explainers: Sequence[str] | None = None, planner: str = "itags") -> type:
+def template_pack_contract(pack: str, *, explainers: Sequence[str] | None = None,
+                           planner: str = DEFAULTS.planner) -> type:
     """A pytest test class checking an installed template pack.
 
     The pack must word ``questions`` and, for every installed explainer whose entry
@@ -115,7 +118,7 @@ def template_pack_contract(pack: str, *, explainers: Sequence[str] | None = None
         def test_words_the_questions(self) -> None:
             domain = load_scenario(SCENARIO)
             system = Plugins.load().planner(planner).plan(domain)
-            questions = list(_foils(domain, system).values())
+            questions = list(_questions(domain, system).values())
             text = question_lines(renderer(), questions)
             assert text.strip(), f"pack {pack!r}: template 'questions' renders no text"
             assert len(text.strip().splitlines()) >= len(questions), f"pack {pack!r}: fewer lines than questions"
@@ -133,13 +136,13 @@ def template_pack_contract(pack: str, *, explainers: Sequence[str] | None = None
             if lacks:
                 warnings.warn(f"pack {pack!r} does not support: {lacks}", stacklevel=1)
             for name in supported:
-                session = plugins.pipeline(planner=planner, explainer=name, templates=pack)
+                pipeline = plugins.pipeline(planner=planner, explainer=name, templates=pack)
                 domain = load_scenario(SCENARIO)
-                system = session.plan(domain)
-                foils = _foils(domain, system)
+                system = pipeline.plan(domain)
+                questions = _questions(domain, system)
                 for kind, feasible in (("why_not", True), ("infeasible", False)):
-                    what = f"pack {pack!r} with explainer {name} ({kind} foil {foils[kind]!r})"
-                    document = _answer(session, domain, system, foils[kind], what)
+                    what = f"pack {pack!r} with explainer {name} ({kind} foil {questions[kind]!r})"
+                    document = _answer(pipeline, domain, system, questions[kind], what)
                     assert document["feasible"] is feasible, f"{what}: expected feasible={feasible}"
 
     TemplatePackContract.__doc__ = f"The template pack contract, for pack {pack!r}."

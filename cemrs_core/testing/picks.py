@@ -64,7 +64,7 @@ def instead(domain: Domain, system: Solution) -> Instead:
 
 
 def infeasible(domain: Domain, system: Solution) -> WhyNot | Why | Instead | Order:
-    """A foil S' cannot meet: an order against the network, else a task left with no robot."""
+    """A question S' cannot meet: an order against the network, else a task left with no robot."""
     pair = against_network(domain)
     if pair is not None:
         return Order(first=pair[0], second=pair[1])

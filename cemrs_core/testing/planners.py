@@ -5,7 +5,7 @@
 
 ``planner_contract`` takes an installed planner's name or a factory ``seed -> Planner``
 and returns a pytest test class. Its tests call the planner directly (not through the
-session's checked wrapper), so a broken contract fails with the planner's own output.
+pipeline's checked wrapper), so a broken contract fails with the planner's own output.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import json
 from collections.abc import Callable, Sequence
 from typing import Any
 
+import cemrs_core.testing.picks as picks
 from cemrs_core.app.manager import Plugins
 from cemrs_core.model import rules
 from cemrs_core.model.causes import EmptyCoalition, PrecedenceViolation, TraitDeficit, describe_cause
@@ -22,7 +23,6 @@ from cemrs_core.model.domain import Domain
 from cemrs_core.model.solution import Allocation, Solution
 from cemrs_core.plugin.protocols import Planner
 from cemrs_core.scenarios.loader import load_scenario
-from cemrs_core.testing import picks
 
 SCENARIOS = tuple(f"sar-{i}" for i in range(1, 7))
 PlannerFactory = Callable[[int], Planner]
@@ -113,10 +113,10 @@ def planner_contract(planner: str | PlannerFactory, *, seed: int = 0,
             domain, s = feasible(scenarios[0])
             pair = picks.unrelated_pair(domain, s)
             assert pair is not None, f"{scenarios[0]}: no two tasks left unordered by the network and by S"
-            foil = complete(domain, s.alloc(domain), [pair])
-            _fail(_problems(f"complete with order {list(pair)}", domain, foil, [pair]))
-            assert foil.feasible, f"order {list(pair)} is valid but S' is infeasible ({_kinds(foil)})"
-            first, second = foil.tasks[pair[0]], foil.tasks[pair[1]]
+            foil_solution = complete(domain, s.alloc(domain), [pair])
+            _fail(_problems(f"complete with order {list(pair)}", domain, foil_solution, [pair]))
+            assert foil_solution.feasible, f"order {list(pair)} is valid but S' is infeasible ({_kinds(foil_solution)})"
+            first, second = foil_solution.tasks[pair[0]], foil_solution.tasks[pair[1]]
             assert first.finish <= second.start + 1e-6, (
                 f"asked {pair[0]} before {pair[1]}: {pair[0]} finishes at {first.finish}, "
                 f"{pair[1]} starts at {second.start}")
@@ -141,9 +141,10 @@ def planner_contract(planner: str | PlannerFactory, *, seed: int = 0,
         def test_an_empty_coalition_is_named(self) -> None:
             domain, s = feasible(scenarios[0])
             task = domain.tasks[0].name
-            foil = complete(domain, Allocation({**s.allocation, task: []}, domain))
-            infeasible_because(f"{task} with no robot", foil, EmptyCoalition, domain)
-            assert EmptyCoalition(task=task) in foil.causes, f"no EmptyCoalition names {task}: {_kinds(foil)}"
+            foil_solution = complete(domain, Allocation({**s.allocation, task: []}, domain))
+            infeasible_because(f"{task} with no robot", foil_solution, EmptyCoalition, domain)
+            assert EmptyCoalition(task=task) in foil_solution.causes, (
+                f"no EmptyCoalition names {task}: {_kinds(foil_solution)}")
 
         def test_an_uncovered_task_is_a_trait_deficit(self) -> None:
             domain, s = feasible(scenarios[0])
@@ -151,9 +152,10 @@ def planner_contract(planner: str | PlannerFactory, *, seed: int = 0,
                           if domain.Y[m].any() and not _covers(domain, m, n)), None)
             assert short is not None, f"{scenarios[0]}: every robot covers every task alone"
             task, robot = short
-            foil = complete(domain, Allocation({**s.allocation, task: [robot]}, domain))
-            infeasible_because(f"{task} by {robot} alone", foil, TraitDeficit, domain)
-            assert any(isinstance(c, TraitDeficit) and c.task == task for c in foil.causes), _kinds(foil)
+            foil_solution = complete(domain, Allocation({**s.allocation, task: [robot]}, domain))
+            infeasible_because(f"{task} by {robot} alone", foil_solution, TraitDeficit, domain)
+            assert any(isinstance(c, TraitDeficit) and c.task == task for c in foil_solution.causes), (
+                _kinds(foil_solution))
 
         def test_the_same_seed_gives_the_same_json(self) -> None:
             domain = load_scenario(scenarios[0])

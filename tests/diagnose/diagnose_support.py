@@ -36,8 +36,8 @@ def plugins() -> Plugins:
     return Plugins.load(strict=True)
 
 
-def fresh_session() -> Pipeline:
-    """A session of its own: a planner with an empty path cache."""
+def fresh_pipeline() -> Pipeline:
+    """A pipeline of its own: a planner with an empty path cache."""
     return plugins().pipeline("itags", None)
 
 
@@ -48,7 +48,7 @@ def sar1() -> Domain:
 
 @cache
 def true_plan() -> Solution:
-    return fresh_session().plan(sar1())
+    return fresh_pipeline().plan(sar1())
 
 
 @cache
@@ -61,8 +61,8 @@ def corrupted(name: str) -> Domain:
 
 @cache
 def system(name: str) -> tuple[Pipeline, Solution]:
-    """S for the corrupted domain, with the session that planned it (its paths cached)."""
-    work = fresh_session()
+    """S for the corrupted domain, with the pipeline that planned it (its paths cached)."""
+    work = fresh_pipeline()
     return work, work.plan(corrupted(name))
 
 

@@ -12,7 +12,7 @@ from diagnose_support import (
     corrupted,
     diagnosed,
     expecting_the_true_plan,
-    fresh_session,
+    fresh_pipeline,
     plugins,
     sar1,
     system,
@@ -21,6 +21,7 @@ from diagnose_support import (
 
 from cemrs_core.app import Candidate, Diagnosis, diagnose
 from cemrs_core.app.pipeline import Pipeline
+from cemrs_core.model.rules import unmeetable
 from cemrs_core.plugin import CemrsError, Domain, FoilError, Solution, parse_question, with_value
 
 
@@ -77,7 +78,7 @@ def test_two_errors_need_a_pair_and_the_pair_that_restores_both_comes_first() ->
 
 
 def test_a_correct_domain_and_a_worse_foil_find_nothing_and_say_so() -> None:
-    d = diagnose(fresh_session(), sar1(), true_plan(), [parse_question("D3: dumptruck1 => ambulance1", sar1())],
+    d = diagnose(fresh_pipeline(), sar1(), true_plan(), [parse_question("D3: dumptruck1 => ambulance1", sar1())],
                  checks=0)
     assert not d.base.feasible and d.base.shortfalls == 2  # the ambulance lacks capacity and a forklift
     assert d.successes == [] and d.stats["singles"] > 40 and d.stats["pairs"] > 0
@@ -98,7 +99,7 @@ def test_an_infeasible_system_plan_gets_the_single_values_that_make_D_feasible()
     sizes = [c.size for c in d.best]
     assert sizes == sorted(sizes)
     # the planner is asked only about a D' whose every requirement some team can meet
-    assert d.plans == sum(not _changed(c).unmeetable() for c in d.candidates)
+    assert d.plans == sum(not unmeetable(_changed(c)) for c in d.candidates)
 
 
 def _changed(c: Candidate) -> Domain:
@@ -114,7 +115,7 @@ def _comparable(d: Diagnosis) -> dict[str, Any]:
 
 def test_the_same_input_gives_the_same_diagnosis() -> None:
     work, s = system("speed")
-    again = diagnose(fresh_session(), corrupted("speed"), s, expecting_the_true_plan(s))
+    again = diagnose(fresh_pipeline(), corrupted("speed"), s, expecting_the_true_plan(s))
     assert _comparable(again) == _comparable(diagnosed("speed"))
 
 
@@ -169,7 +170,7 @@ def test_the_planner_is_asked_about_the_best_success_only() -> None:
 
 def test_without_a_foil_or_with_one_that_asks_nothing_new_it_is_an_error() -> None:
     with pytest.raises(FoilError, match="give the foil"):
-        diagnose(fresh_session(), sar1(), true_plan(), [])
+        diagnose(fresh_pipeline(), sar1(), true_plan(), [])
     holder = true_plan().allocation["D1"][0]
     with pytest.raises(FoilError, match="asks nothing new"):
-        diagnose(fresh_session(), sar1(), true_plan(), [parse_question(f"{holder} -> D1", sar1())])
+        diagnose(fresh_pipeline(), sar1(), true_plan(), [parse_question(f"{holder} -> D1", sar1())])

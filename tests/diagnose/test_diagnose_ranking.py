@@ -9,7 +9,7 @@ from functools import cache
 from pathlib import Path
 
 from conftest import run_cli
-from diagnose_support import corrupted, diagnosed, fresh_session, plugins
+from diagnose_support import corrupted, diagnosed, fresh_pipeline, plugins
 
 from cemrs_core.app import Diagnosis, diagnose
 from cemrs_core.app.pipeline import Pipeline
@@ -37,15 +37,15 @@ def fast_firetrucks() -> Domain:
 
 
 @cache
-def sar3_session() -> tuple[Pipeline, Solution]:
-    work = fresh_session()
+def sar3_pipeline() -> tuple[Pipeline, Solution]:
+    work = fresh_pipeline()
     return work, work.plan(fast_firetrucks())
 
 
 def expected_questions() -> list[Question]:
     """What an operator who knows sar-3's true plan asks about S under the wrong speed."""
-    _, s = sar3_session()
-    truth = fresh_session().plan(load_scenario("sar-3"))
+    _, s = sar3_pipeline()
+    truth = fresh_pipeline().plan(load_scenario("sar-3"))
     out: list[Question] = []
     for task, want in truth.allocation.items():
         have = s.allocation[task]
@@ -56,7 +56,7 @@ def expected_questions() -> list[Question]:
 
 @cache
 def sar3(also: tuple[str, ...] = ()) -> Diagnosis:
-    work, s = sar3_session()
+    work, s = sar3_pipeline()
     domain = fast_firetrucks()
     return diagnose(work, domain, s, expected_questions(),
                     also=[[parse_question(q, domain) for q in foil.split(";")] for foil in also])

@@ -1,4 +1,4 @@
-"""The nearest feasible foil: an infeasible question still gets a plan that keeps what was
+"""The nearest feasible plan: an infeasible question still gets a plan that keeps what was
 asked, with the fewest other changes to A', and its comparison with S."""
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from cemrs_core.model.explanation import Explanation
 from cemrs_core.model.questions import Instead, Why, WhyNot, apply_foil, parse_question
 from cemrs_core.model.rules import covers
 from cemrs_core.model.solution import Allocation, Solution, task_order
-from cemrs_explain.nearest import BUDGET, nearest_foil
+from cemrs_explain.nearest import BUDGET, nearest_plan
 
 
 def closest_by_brute_force(domain: Domain, system: Solution, foils: list[str],
@@ -182,8 +182,8 @@ def test_the_search_stops_at_its_budget_and_says_so() -> None:
     system = plan(domain)
     questions = [parse_question("D3: dumptruck1 => ambulance1", domain)]
     application = apply_foil(domain, system.alloc(domain), questions, task_order(system))
-    stopped = nearest_foil(domain, system, questions, application, PLANNER, budget=0)
+    stopped = nearest_plan(domain, system, questions, application, PLANNER, budget=0)
     assert stopped.solution is None and not stopped.exact
     assert stopped.reason == "no feasible allocation was found within the search budget"
-    full = nearest_foil(domain, system, questions, application, PLANNER)
+    full = nearest_plan(domain, system, questions, application, PLANNER)
     assert full.exact and full.solution is not None and 1 <= full.completes <= BUDGET

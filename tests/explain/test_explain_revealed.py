@@ -89,11 +89,11 @@ def owner(entry: str) -> str:
 @pytest.mark.parametrize("style", ["detailed", "paper"])
 def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explainer, style):
     domain = load_scenario(scenario)
-    session = plugins.pipeline("itags", explainer, explainer_options={"style": style})
-    system = session.plan(domain)
+    pipeline = plugins.pipeline("itags", explainer, explainer_options={"style": style})
+    system = pipeline.plan(domain)
     checked = 0
     for questions in foils(domain, system):
-        e = session.explain(domain, system, questions)
+        e = pipeline.explain(domain, system, questions)
         declared = {r.entry: r.value for r in e.revealed}
         assert "".join(seg.text for seg in e.segments) == e.text
         if style == "paper":
@@ -116,13 +116,13 @@ def test_revealed_entries_and_the_text_agree_both_ways(plugins, scenario, explai
         checked += 1
     assert checked >= 20
     if explainer == "cmaoe":
-        assert all(not session.explain(domain, system, q).revealed for q in foils(domain, system)[:3])
+        assert all(not pipeline.explain(domain, system, q).revealed for q in foils(domain, system)[:3])
 
 
 def test_cemrs_reveals_the_speeds_behind_a_slower_coalition(plugins):
     domain = load_scenario("sar-1")
-    session = plugins.pipeline("itags", "cemrs")
-    e = session.explain(domain, session.plan(domain), [WhyNot(robot="dumptruck1", task="D1")])
+    pipeline = plugins.pipeline("itags", "cemrs")
+    e = pipeline.explain(domain, pipeline.plan(domain), [WhyNot(robot="dumptruck1", task="D1")])
     declared = {r.entry: r.value for r in e.revealed}
     assert declared["robot_types.dumptruck.speed"] == 4.0 and declared["robot_types.firetruck.speed"] == 7.0
     assert ("its slowest robot, firetruck1 at 7 m/s (25 km/h) -> dumptruck1 at 4 m/s (14 km/h)") in e.text

@@ -27,7 +27,7 @@ def plugins() -> Plugins:
 
 
 @cache
-def session(explainer: str) -> Pipeline:
+def pipeline(explainer: str) -> Pipeline:
     return plugins().pipeline("itags", explainer)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from operators_support import MORE_CAPACITY, NO_FORKLIFT, THREE, corrupt, plugins, sar1, session
+from operators_support import MORE_CAPACITY, NO_FORKLIFT, THREE, corrupt, pipeline, plugins, sar1
 
 from cemrs_core.app import changes_plan, run_operator
 from cemrs_core.plugin import Consult, Sight
@@ -11,7 +11,7 @@ from cemrs_core.plugin import Consult, Sight
 def test_with_cmaoe_a_quiet_answer_is_followed_by_a_diagnosis_that_finds_the_trait() -> None:
     corrupted, truth = corrupt((NO_FORKLIFT, 0.0))
     operator = plugins().operator("expectant", {"diagnose": "true"})
-    result = run_operator(session("cmaoe"), operator, corrupted, truth)
+    result = run_operator(pipeline("cmaoe"), operator, corrupted, truth)
     steps = [step["step"] for step in result.log]
     assert steps[:3] == ["assess", "foil", "diagnose"]  # the foil showed nothing, so it consulted
     assert result.log[1]["revealed"] == [] and result.log[2]["questions"] == result.log[1]["questions"]
@@ -23,15 +23,15 @@ def test_with_cmaoe_a_quiet_answer_is_followed_by_a_diagnosis_that_finds_the_tra
 
 def test_off_by_default_so_a_study_compares_explainers_alone() -> None:
     corrupted, truth = corrupt((NO_FORKLIFT, 0.0))
-    result = run_operator(session("cmaoe"), plugins().operator("expectant"), corrupted, truth)
+    result = run_operator(pipeline("cmaoe"), plugins().operator("expectant"), corrupted, truth)
     assert "diagnose" not in [step["step"] for step in result.log] and result.score.remaining == 1
 
 
 def test_it_consults_once_per_foil_and_plan() -> None:
     corrupted, truth = corrupt((NO_FORKLIFT, 0.0))
     operator = plugins().operator("expectant", {"diagnose": "true"})
-    sight = Sight.of(corrupted, session("cmaoe").plan(corrupted))
-    operator.begin(truth.domain(corrupted), sight, session("cmaoe").planner)
+    sight = Sight.of(corrupted, pipeline("cmaoe").plan(corrupted))
+    operator.begin(truth.domain(corrupted), sight, pipeline("cmaoe").planner)
     foil = operator.ask(sight)
     assert foil is not None and not isinstance(foil, Consult)
     operator._quiet = tuple(foil)  # as read() leaves it after an answer that showed nothing wrong
@@ -42,12 +42,12 @@ def test_it_consults_once_per_foil_and_plan() -> None:
 
 def test_which_injected_errors_change_s() -> None:
     true = sar1()
-    planner = session("cemrs").planner
+    planner = pipeline("cemrs").planner
     corrupted, truth = corrupt((NO_FORKLIFT, 0.0), (MORE_CAPACITY, 6000.0))
     changing, costly = changes_plan(planner, true, corrupted, truth.injected())
     assert changing == costly == [NO_FORKLIFT]  # more capacity leaves S as it was
     corrupted, truth = corrupt(*THREE)
     changing, costly = changes_plan(planner, true, corrupted, truth.injected())
     assert changing == [e for e, _ in THREE] and set(costly) <= set(changing)
-    result = run_operator(session("cemrs"), plugins().operator("expectant"), corrupted, truth)
+    result = run_operator(pipeline("cemrs"), plugins().operator("expectant"), corrupted, truth)
     assert (result.score.changing, result.score.changing_wrong) == (3, 0)

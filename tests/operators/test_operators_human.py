@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from operators_support import NO_FORKLIFT, THREE, corrupt, plugins, session
+from operators_support import NO_FORKLIFT, THREE, corrupt, pipeline, plugins
 
 from cemrs_core.app import RunResult, run_operator
 from cemrs_core.plugin import OptionError
@@ -15,7 +15,7 @@ from cemrs_operators import Human, HumanOptions
 def run(seed: int, **options: Any) -> RunResult:
     corrupted, truth = corrupt(*THREE)
     operator = plugins().operator("human", {k: str(v) for k, v in options.items()}, seed=seed)
-    return run_operator(session("cemrs"), operator, corrupted, truth)
+    return run_operator(pipeline("cemrs"), operator, corrupted, truth)
 
 
 def test_its_defaults_are_the_documented_ones() -> None:
@@ -37,14 +37,14 @@ def test_different_seeds_give_different_runs() -> None:
 
 def test_a_human_who_notices_all_and_never_slips_acts_as_the_expectant_operator() -> None:
     corrupted, truth = corrupt(*THREE)
-    expectant = run_operator(session("cemrs"), plugins().operator("expectant"), corrupted, truth)
+    expectant = run_operator(pipeline("cemrs"), plugins().operator("expectant"), corrupted, truth)
     assert run(5, notice=1, extraneous=0).log == expectant.log
 
 
 def test_a_slip_is_scored_as_an_extraneous_repair() -> None:
     corrupted, truth = corrupt((NO_FORKLIFT, 0.0))
     operator = plugins().operator("human", {"notice": "1", "extraneous": "1", "patience": "1"}, seed=0)
-    result = run_operator(session("cemrs"), operator, corrupted, truth)
+    result = run_operator(pipeline("cemrs"), operator, corrupted, truth)
     s = result.score
     assert result.foils == 1 and s.repairs == 2 and s.extraneous == 1
     assert s.percent("robot") == 0.0 and s.introduced == 1  # the error fixed, a new one made

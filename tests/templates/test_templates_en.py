@@ -35,6 +35,22 @@ def test_a_template_dir_overrides_one_part_and_keeps_the_rest(tmp_path) -> None:
     assert d1["critical"] and f"D1: {d1['system'] / 60:.2f} -> {d1['foil'] / 60:.2f} min" in text
 
 
+def test_a_template_reads_a_value_by_attribute_or_by_item_alike(tmp_path) -> None:
+    # the values are typed views (cemrs_explain.values): a pack that reads them as mappings still works
+    (tmp_path / "cemrs_explanation.j2").write_text(
+        '{% for r in robots if r.listed %}{{ r.robot }} {{ r.parts.travel.shown }} '
+        '{{ r["parts"]["travel"]["shown"] }} {{ r.parts["work"].shown }}\n{% endfor %}')
+    result = explain("--template-dir", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[1:] == ["dumptruck1 True True True", "firetruck1 False False True"]
+
+
+def test_a_misspelt_field_of_a_view_names_the_view(tmp_path) -> None:
+    (tmp_path / "cemrs_explanation.j2").write_text("{{ robots[0].prts }}\n")
+    line = error_line(explain("--template-dir", str(tmp_path)))
+    assert "'cemrs_explain.values.RobotView object' has no attribute 'prts'" in line
+
+
 def test_a_pack_without_the_explainers_template_is_named(plugin_site) -> None:
     env = plugin_site("cemrs-bare", {
         "cemrs_bare/__init__.py": "",

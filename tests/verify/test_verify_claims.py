@@ -27,7 +27,7 @@ PLUGINS = Plugins.load()
 
 
 @lru_cache(maxsize=4)
-def session(explainer: str, style: str = "detailed") -> Pipeline:
+def pipeline_for(explainer: str, style: str = "detailed") -> Pipeline:
     options = {"style": style} if explainer == "cemrs" else {}
     return PLUGINS.pipeline("itags", explainer, explainer_options=options)
 
@@ -35,12 +35,12 @@ def session(explainer: str, style: str = "detailed") -> Pipeline:
 @lru_cache(maxsize=2)
 def sar1() -> tuple[Domain, Solution]:
     domain = load_scenario("sar-1")
-    return domain, session("cemrs").plan(domain)
+    return domain, pipeline_for("cemrs").plan(domain)
 
 
 def answer(explainer: str, *foils: str, style: str = "detailed") -> Explanation:
     domain, system = sar1()
-    return session(explainer, style).explain(domain, system, [parse_question(f, domain) for f in foils])
+    return pipeline_for(explainer, style).explain(domain, system, [parse_question(f, domain) for f in foils])
 
 
 def check(e: Explanation, threshold: float | None = 0.1) -> list[str]:
@@ -118,6 +118,20 @@ def test_a_claim_about_a_solution_the_answer_lacks_cannot_be_re_derived() -> Non
     assert problem == "claim makespan in nearest: cannot be re-derived (the explanation carries no solution 'nearest')"
 
 
+def test_claims_about_the_nearest_plan_are_re_derived_from_the_solution_its_details_carry() -> None:
+    e = answer("cemrs", "D3: dumptruck1 => ambulance1")
+    carried = e.carried("nearest")
+    assert carried is not None and carried.solution is not None
+    assert carried.solution.allocation == e.details["nearest"]["allocation"]
+    about = [c for c in e.claims if c.of == "nearest"]
+    assert about and check(e) == []
+    # without the solution, every claim about the nearest plan is one verify cannot re-derive
+    bare = e.model_copy(update={"details": {**e.details, "nearest": {**e.details["nearest"], "solution": None}}})
+    problems = check(bare)
+    assert len(problems) == len(about)
+    assert all(p.endswith("cannot be re-derived (the explanation carries no solution 'nearest')") for p in problems)
+
+
 def test_names_decimal_commas_and_settings_are_read_as_their_formats_say() -> None:
     domain, system = sar1()
     base = answer("cemrs", "dumptruck1 -> D1")
@@ -153,7 +167,7 @@ class Tampering:
 
 def test_cemrs_verify_makes_the_pipeline_refuse_an_answer_that_does_not_verify(monkeypatch) -> None:
     domain, system = sar1()
-    work = session("cemrs")
+    work = pipeline_for("cemrs")
     assert work.context is not None
     questions = [parse_question("dumptruck1 -> D1", domain)]
     monkeypatch.setenv("CEMRS_VERIFY", "tampering")

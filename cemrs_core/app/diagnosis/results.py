@@ -60,7 +60,7 @@ class Candidate:
     chosen: bool | None = None
     span: Span | None = None  # a single change: the values of its entry that succeed, ``new`` one inside
     keeps: bool | None = None  # plan(D') does what every question asks (None: not asked)
-    answers: int | None = None  # the session's questions this change explains (``explains``; None: not counted)
+    answers: int | None = None  # the operator's questions this change explains (``explains``; None: not counted)
     answered: tuple[int, ...] = ()  # which of ``Diagnosis.also`` win under D' too (their indices)
 
     @property
@@ -98,7 +98,7 @@ class Candidate:
 
 @dataclass(frozen=True)
 class AlsoFoil:
-    """An earlier foil of the operator's session: ``used`` when a change of D could make it win
+    """An earlier foil of the operator (a console session's, a trial's): ``used`` when a change of D could make it win
     (it asks something of S and does not win already), else ``note`` says why not."""
 
     questions: tuple[Question, ...]

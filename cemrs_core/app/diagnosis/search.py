@@ -5,7 +5,7 @@ and then in pairs, are searched for those under which the foil is feasible and n
 than the system's plan: S'(D') = complete(D', A', orders) against S(D') = complete(D', A_S),
 the system's allocation re-timed, not replanned. An entry that succeeds alone gets the range
 of values over which it does and a round value inside it (``cemrs_core.app.diagnosis.spans``); the
-session's earlier foils that each change would make win too are counted, and the best few
+operator's other foils (``also``) that each change would make win too are counted, and the best few
 are checked with plan(D'). For an infeasible S, the single values under which plan(D') is
 feasible. The candidate values, the ranges, the ranking and what "exact within budget"
 mean are documented in docs/reference/cli.md (``cemrs diagnose``).
@@ -27,20 +27,19 @@ from cemrs_core.base.errors import CemrsError, FoilError
 from cemrs_core.model.causes import TraitDeficit
 from cemrs_core.model.domain import Domain
 from cemrs_core.model.entries import Entry, all_entries, binary_traits, value_of, with_value
-from cemrs_core.model.questions import Instead, Order, Why, WhyNot, apply_foil
+from cemrs_core.model.questions import Instead, Order, Question, Why, WhyNot, apply_foil
 from cemrs_core.model.rules import coverage_causes, precedence_causes, unmeetable
 from cemrs_core.model.solution import Allocation, Solution, task_order
 
-if TYPE_CHECKING:  # the front door imports this module, and the session lives behind it
+if TYPE_CHECKING:  # the applications' door imports this module, and the pipeline lives behind it
     from cemrs_core.app.pipeline import Pipeline
 
-Question = WhyNot | Why | Instead | Order
 FACTORS = (0.25, 1 / 3, 0.5, 2.0, 3.0, 4.0)  # the inverses of the study's error factors, and more
 TOL = 1e-6  # seconds: a foil this much longer than S still counts as no longer
 EPS = 1e-6  # seconds: one task before another in S, as the explainer reads S
 # At equal size a requirement (one task) goes before a type's trait or speed (every robot of the type).
 _SCOPE = {"requirement": 0, "trait": 1, "speed": 1}
-Foil = tuple[Allocation, list[tuple[str, str]]]  # A' and the orders a foil asks for
+Asked = tuple[Allocation, list[tuple[str, str]]]  # A' and the orders a foil asks for
 
 
 class _Spent(Exception):
@@ -50,8 +49,8 @@ class _Spent(Exception):
 class _Search:
     """Evaluates D' within the budget; planner calls are counted and schedules reused."""
 
-    def __init__(self, session: Pipeline, budget: int) -> None:
-        self.planner, self.limit = session.planner, budget
+    def __init__(self, pipeline: Pipeline, budget: int) -> None:
+        self.planner, self.limit = pipeline.planner, budget
         self.completes = self.plans = self.evaluated = 0
         self.exhausted = False
         self._schedules: dict[tuple[Any, ...], float | None] = {}
@@ -127,7 +126,7 @@ def _singles(domain: Domain, closers: dict[Entry, list[float]], speeds: bool) ->
 def _rank(c: Candidate, order: dict[Entry, int]) -> tuple[Any, ...]:
     """Successes first: those the planner would choose, then those whose plan(D') does what was
     asked, then the rest (those that merely make the foil no longer); each by fewest changes,
-    the session's questions explained (most first), the smallest change that succeeds (a
+    the operator's questions explained (most first), the smallest change that succeeds (a
     range's near end, relative to the value), a range before a point, the narrowest entry.
     The other candidates by fewest changes, shortfalls, gap and size."""
     where = tuple((_SCOPE[ch.entry.kind], order[ch.entry], ch.new) for ch in c.changes)
@@ -138,19 +137,19 @@ def _rank(c: Candidate, order: dict[Entry, int]) -> tuple[Any, ...]:
     return (1, len(c.changes), c.shortfalls, c.gap, round(c.size, 9), where)
 
 
-def diagnose(session: Pipeline, domain: Domain, system: Solution, questions: Sequence[Question],
+def diagnose(pipeline: Pipeline, domain: Domain, system: Solution, questions: Sequence[Question],
              *, budget: int = DEFAULT_BUDGET, checks: int = CHECKS,
              also: Sequence[Sequence[Question]] = ()) -> Diagnosis:
     """The changes of D under which the foil wins (or, for an infeasible S, D is feasible), best first.
 
     Needs questions when S is feasible (a FoilError otherwise, or when they ask nothing
     new); with an infeasible S the questions are not used. ``also``: the operator's other
-    foils of the session, each a list of questions; a change that makes more of them win
+    foils (a console session's, a trial's), each a list of questions; a change that makes more of them win
     ranks first. Deterministic for a deterministic planner: the same input gives the same
     Diagnosis.
     """
     start = time.perf_counter()
-    search = _Search(session, budget)
+    search = _Search(pipeline, budget)
     if system.feasible:
         diagnosis = _foil_mode(search, domain, system, list(questions), checks, [list(f) for f in also])
     else:
@@ -169,7 +168,7 @@ def _foil_mode(search: _Search, domain: Domain, system: Solution, questions: lis
     app = apply_foil(domain, system.alloc(domain), questions, task_order(system, EPS))
     if app.changes_nothing:
         raise FoilError(f"the foil asks nothing new ({'; '.join(app.already)}): your plan is the system's")
-    foil, orders, a_s = app.allocation, list(app.orders), system.alloc(domain)
+    foil_allocation, orders, a_s = app.allocation, list(app.orders), system.alloc(domain)
     seen: Seen = {}
     log: list[Candidate] = []  # every change evaluated, in order: the JSON keeps them all
 
@@ -178,8 +177,8 @@ def _foil_mode(search: _Search, domain: Domain, system: Solution, questions: lis
         if d is None:
             return None
         search.evaluated += 1
-        fo, sy = search.makespan(d, foil, orders), search.makespan(d, a_s, ())
-        short = sum(isinstance(c, TraitDeficit) for c in coverage_causes(d, foil))
+        fo, sy = search.makespan(d, foil_allocation, orders), search.makespan(d, a_s, ())
+        short = sum(isinstance(c, TraitDeficit) for c in coverage_causes(d, foil_allocation))
         won = fo is not None and (sy is None or fo <= sy + TOL)
         if len(changes) == 1:
             seen.setdefault(changes[0].entry, {})[changes[0].new] = won
@@ -194,17 +193,17 @@ def _foil_mode(search: _Search, domain: Domain, system: Solution, questions: lis
         raise CemrsError(f"a budget of {search.limit} planner calls cannot even compare the foil with S "
                          "(that takes 2)") from None
     assert base is not None
-    made = Diagnosis("foil", questions, foil, orders, list(app.already), base, [], search.limit,
+    made = Diagnosis("foil", questions, foil_allocation, orders, list(app.already), base, [], search.limit,
                      stats={"singles": 0, "pairs": 0, "bisection_steps": 0, "range_steps": 0})
     if base.success:
         return made
     order = {e: i for i, e in enumerate(all_entries(domain))}
     spanned: list[Candidate] = []  # the round values offered inside ranges, each with its range
-    used: list[tuple[int, Foil]] = []
+    used: list[tuple[int, Asked]] = []
     reserve, search.limit = search.limit, max(0, search.limit - checks)  # keep calls for the checks
     try:
-        used = _session(search, domain, system, (foil, orders), also, made.also)
-        for ch in _singles(domain, _closers(domain, foil), speeds=True):
+        used = _other_foils(search, domain, system, (foil_allocation, orders), also, made.also)
+        for ch in _singles(domain, _closers(domain, foil_allocation), speeds=True):
             effect((ch,))
         probed, before = list(log), search.evaluated  # what pairs are made of: no probe inside a range
         singles = list(probed)
@@ -212,7 +211,7 @@ def _foil_mode(search: _Search, domain: Domain, system: Solution, questions: lis
             probed += bisect(entry, [c for c in singles if c.changes[0].entry == entry], effect)
         made.stats["bisection_steps"] = search.evaluated - before
         before = search.evaluated
-        spanned = ranges(domain, probed, effect, seen, (foil, a_s))
+        spanned = ranges(domain, probed, effect, seen, (foil_allocation, a_s))
         made.stats["range_steps"] = search.evaluated - before
         improving = [c for c in sorted(merged(probed + spanned), key=lambda c: _rank(c, order))
                      if not c.success and (c.shortfalls, c.gap) < (base.shortfalls, base.gap - 1e-9)]
@@ -227,16 +226,16 @@ def _foil_mode(search: _Search, domain: Domain, system: Solution, questions: lis
                       questions, made.also)
     search.limit = reserve
     ranked.sort(key=lambda c: _rank(c, order))
-    made.candidates = _checked(search, domain, ranked, (foil, orders), questions, checks, order)
+    made.candidates = _checked(search, domain, ranked, (foil_allocation, orders), questions, checks, order)
     made.stats.update(singles=sum(len(c.changes) == 1 for c in tried), pairs=sum(len(c.changes) == 2 for c in tried))
     return made
 
 
-def _session(search: _Search, domain: Domain, system: Solution, asked: Foil, also: list[list[Question]],
-             out: list[AlsoFoil]) -> list[tuple[int, Foil]]:
-    """The session's other foils a change could make win (by their index in ``out``): those that
+def _other_foils(search: _Search, domain: Domain, system: Solution, asked: Asked, also: list[list[Question]],
+                 out: list[AlsoFoil]) -> list[tuple[int, Asked]]:
+    """The operator's other foils a change could make win (by their index in ``out``): those that
     ask something of S, are not the foil diagnosed, and do not win under D already."""
-    used: list[tuple[int, Foil]] = []
+    used: list[tuple[int, Asked]] = []
     a_s, before = system.alloc(domain), task_order(system, EPS)
     known = [asked]
     for questions in also:
@@ -245,7 +244,7 @@ def _session(search: _Search, domain: Domain, system: Solution, asked: Foil, als
         except FoilError as exc:
             out.append(AlsoFoil(tuple(questions), False, str(exc)))
             continue
-        wants: Foil = (app.allocation, list(app.orders))
+        wants: Asked = (app.allocation, list(app.orders))
         if app.changes_nothing or wants in known:
             out.append(AlsoFoil(tuple(questions), False, "asks nothing new of S" if app.changes_nothing
                                 else "asks for the same plan as the foil diagnosed or an earlier one"))
@@ -260,9 +259,9 @@ def _session(search: _Search, domain: Domain, system: Solution, asked: Foil, als
     return used
 
 
-def _counted(search: _Search, domain: Domain, ranked: list[Candidate], used: list[tuple[int, Foil]],
+def _counted(search: _Search, domain: Domain, ranked: list[Candidate], used: list[tuple[int, Asked]],
              a_s: Allocation, questions: Sequence[Question], also: Sequence[AlsoFoil]) -> list[Candidate]:
-    """The best success of each set of entries with the session's foils it makes win too, and
+    """The best success of each set of entries with the operator's other foils it makes win too, and
     the questions of those foils and of the one diagnosed it explains (``explains``)."""
     out = list(ranked)
     for c in distinct([c for c in ranked if c.success]):
@@ -303,10 +302,10 @@ def _keeps(s: Solution, questions: Sequence[Question]) -> bool:
     return True
 
 
-def _checked(search: _Search, domain: Domain, ranked: list[Candidate], asked: Foil,
+def _checked(search: _Search, domain: Domain, ranked: list[Candidate], asked: Asked,
              questions: Sequence[Question], checks: int, order: dict[Entry, int]) -> list[Candidate]:
     """Ask plan(D') for the best ``checks`` successes (one per set of entries), then re-rank."""
-    foil, orders = asked
+    foil_allocation, orders = asked
     out = list(ranked)
     for c in distinct([c for c in ranked if c.success])[:checks]:
         d = _apply(domain, c.changes)
@@ -315,7 +314,7 @@ def _checked(search: _Search, domain: Domain, ranked: list[Candidate], asked: Fo
             s = search.plan(d)
         except _Spent:
             break
-        chosen = s.feasible and s.alloc(d) == foil and set(orders) <= set(task_order(s, EPS))
+        chosen = s.feasible and s.alloc(d) == foil_allocation and set(orders) <= set(task_order(s, EPS))
         out[out.index(c)] = replace(c, chosen=chosen, keeps=_keeps(s, questions))
     return sorted(out, key=lambda c: _rank(c, order))
 

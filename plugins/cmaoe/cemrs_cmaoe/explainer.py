@@ -8,7 +8,8 @@ nothing of the domain D.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Literal
 
 from cemrs_cmaoe.options import CmaoeOptions
 from cemrs_cmaoe.plugin import TEMPLATE, TEMPLATES
@@ -40,8 +41,8 @@ class CmaoeExplainer:
             raise CemrsError("the system's solution is infeasible: nothing to contrast a foil with")
         prop, application = property_of(domain, system, questions)
         found = closest_solution(domain, system, prop, context.planner, self.options)
-        foil = found.solution
-        table = objective_table(domain, system, foil) if foil is not None else None
+        foil_solution = found.solution
+        table = objective_table(domain, system, foil_solution) if foil_solution is not None else None
         text, segments = render_segments(
             context.renderer, TEMPLATE, table=table, bound=found.bound, distance=found.distance,
             proven_minimal=found.exact, foil=list(questions), questions=[q.question() for q in questions],
@@ -53,10 +54,10 @@ class CmaoeExplainer:
             explainer="cmaoe",
             foil=list(questions),
             system=system,
-            foil_solution=foil,
-            feasible=foil is not None,
-            causes=[] if foil is not None else list(found.direct.causes),
-            factors=objective_factors(domain, system, foil) if foil is not None else [],
+            foil_solution=foil_solution,
+            feasible=foil_solution is not None,
+            causes=[] if foil_solution is not None else list(found.direct.causes),
+            factors=objective_factors(domain, system, foil_solution) if foil_solution is not None else [],
             text=text,
             segments=segments,
             claims=table_claims(table),
@@ -66,7 +67,16 @@ class CmaoeExplainer:
         )
 
 
-def _why(domain: Domain, prop: Any, found: SearchResult) -> dict[str, Any] | None:
+@dataclass(frozen=True, kw_only=True)
+class NoSolution:
+    """The template value ``why``: why no solution satisfies P (docs/explainer-cmaoe.md)."""
+
+    kind: Literal["cycle", "coverage", "stopped", "unscheduled"]
+    cycle: list[str] | None = None  # cycle: the tasks round the cycle, the first again at the end
+    task: str | None = None  # coverage: the task no team P allows covers
+
+
+def _why(domain: Domain, prop: Any, found: SearchResult) -> NoSolution | None:
     """Why no solution satisfies P, without a value of D (CMAoE shows only the objective):
     ``cycle`` (the orders close one with T), ``coverage`` (no team P allows covers
     ``task``), ``stopped`` (a bound, see ``bound``) or ``unscheduled``; None when S' exists."""
@@ -74,12 +84,12 @@ def _why(domain: Domain, prop: Any, found: SearchResult) -> dict[str, Any] | Non
         return None
     cycle = prop.precedence_conflict(domain)
     if cycle is not None:
-        return {"kind": "cycle", "cycle": [*cycle, cycle[0]]}
+        return NoSolution(kind="cycle", cycle=[*cycle, cycle[0]])
     if found.uncovered is not None:
-        return {"kind": "coverage", "task": found.uncovered}
+        return NoSolution(kind="coverage", task=found.uncovered)
     if found.bound is not None:
-        return {"kind": "stopped"}
-    return {"kind": "unscheduled"}
+        return NoSolution(kind="stopped")
+    return NoSolution(kind="unscheduled")
 
 
 def _details(prop: dict[str, Any], found: SearchResult, table: ObjectiveTable | None) -> dict[str, Any]:

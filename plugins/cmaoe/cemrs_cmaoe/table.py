@@ -66,14 +66,14 @@ class ObjectiveTable:
         }
 
 
-def objective_table(domain: Domain, system: Solution, foil: Solution) -> ObjectiveTable:
+def objective_table(domain: Domain, system: Solution, foil_solution: Solution) -> ObjectiveTable:
     """The table for two feasible solutions of the same domain."""
-    if system.makespan is None or foil.makespan is None:
+    if system.makespan is None or foil_solution.makespan is None:
         raise ValueError("the objective table compares two feasible solutions")
-    diff = {t.name: foil.task_time(t.name) - system.task_time(t.name) for t in domain.tasks}
+    diff = {t.name: foil_solution.task_time(t.name) - system.task_time(t.name) for t in domain.tasks}
     columns = []
     for robot in domain.robots:
-        mine = [t.name for t in domain.tasks if robot.name in foil.allocation.get(t.name, [])]
+        mine = [t.name for t in domain.tasks if robot.name in foil_solution.allocation.get(t.name, [])]
         down = tuple(t for t in mine if diff[t] < -EPS)
         up = tuple(t for t in mine if diff[t] > EPS)
         if down or up:
@@ -83,16 +83,16 @@ def objective_table(domain: Domain, system: Solution, foil: Solution) -> Objecti
                 increase=Cell(up, sum((diff[t] for t in up), 0.0)),
             ))
     changed = tuple((t, d) for t, d in diff.items() if abs(d) > EPS)
-    return ObjectiveTable(system.makespan, foil.makespan, tuple(columns), changed)
+    return ObjectiveTable(system.makespan, foil_solution.makespan, tuple(columns), changed)
 
 
-def objective_factors(domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
+def objective_factors(domain: Domain, system: Solution, foil_solution: Solution) -> list[Factor]:
     """The objective differences CMAoE shows: the makespan and every changed task time."""
-    assert system.makespan is not None and foil.makespan is not None
-    out = [Factor(kind="makespan", subject=None, system=system.makespan, foil=foil.makespan,
-                  change=relative_change(system.makespan, foil.makespan), critical=True)]
+    assert system.makespan is not None and foil_solution.makespan is not None
+    out = [Factor(kind="makespan", subject=None, system=system.makespan, foil=foil_solution.makespan,
+                  change=relative_change(system.makespan, foil_solution.makespan), critical=True)]
     for t in domain.tasks:
-        before, after = system.task_time(t.name), foil.task_time(t.name)
+        before, after = system.task_time(t.name), foil_solution.task_time(t.name)
         if abs(after - before) > EPS:
             out.append(Factor(kind="task_time", subject=t.name, system=before, foil=after,
                               change=relative_change(before, after), critical=True))

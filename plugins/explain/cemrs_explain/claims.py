@@ -14,9 +14,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
 
 from cemrs_core.plugin import Claim, Domain, Revealed
+from cemrs_explain.values import (
+    Comparison,
+    NoMotionView,
+    RobotView,
+    TemplateValues,
+    TraitDeficitView,
+    TravelDriver,
+)
 
 PARTS = ("travel", "work", "waiting")
 
@@ -37,129 +44,133 @@ class _Claims:
             self.items.append(c)
 
 
-def claims_of(domain: Domain, values: dict[str, Any], revealed: Sequence[Revealed]) -> list[Claim]:
+def claims_of(domain: Domain, values: TemplateValues, revealed: Sequence[Revealed]) -> list[Claim]:
     """Every number the values of one CE-MRS answer ask a pack to show."""
     out = _Claims()
     for r in revealed:
         out.add("entry", r.value, r.entry)
-    if values["case"] == "nothing_new":
-        out.add("makespan", values["system"].makespan, of="system")
-    for c in values["infeasibility"]:
-        if c["kind"] == "trait_deficit":
-            task = c["task"]["name"]
-            for s in c["shortfalls"]:
-                out.add("entry", s["required"], f"tasks.{task}.requires.{s['trait']}")
-                out.add("provided", s["provided"], f"{task}.{s['trait']}", of="foil")
-            for s in c["team"]["sums"] if values["style"] != "paper" else []:
-                out.add("provided", s["amount"], f"{task}.{s['trait']}", of="foil")
-        elif c["kind"] == "no_motion_plan":
-            for point in (c["from"], c["to"]):
+    if values.case == "nothing_new" and values.system.makespan is not None:
+        out.add("makespan", values.system.makespan, of="system")
+    for c in values.infeasibility:
+        if isinstance(c, TraitDeficitView):
+            task = c.task.name
+            for s in c.shortfalls:
+                out.add("entry", s.required, f"tasks.{task}.requires.{s.trait}")
+                out.add("provided", s.provided, f"{task}.{s.trait}", of="foil")
+            for t in c.team.sums if values.style != "paper" else []:
+                out.add("provided", t.amount, f"{task}.{t.trait}", of="foil")
+        elif isinstance(c, NoMotionView):
+            for point in (c.from_, c.to):
                 _point(domain, out, point)
-        elif c["kind"] not in ("empty_coalition", "precedence"):  # a planner's own kind of cause
+        elif isinstance(c, dict):  # a planner's own kind of cause
             for key, v in c.items():
                 if isinstance(v, int | float) and not isinstance(v, bool):
                     out.add("cause", v, f"{c['kind']}.{key}")
-    if values["case"] == "feasible":
-        _schedule(out, values, "foil", values["style"])
-        if values["style"] != "paper":
+    if values.case == "feasible":
+        _schedule(out, values, "foil", values.style)
+        if values.style != "paper":
             _operator(out, values, "foil")
-        for f in values["others"]:
-            subject = f"{f['kind']}/{f['subject'] or ''}"
-            if f["numeric"]:
-                out.add("factor", f["system"], subject, of="system")
-                out.add("factor", f["foil"], subject, of="foil")
-            if f["change"] is not None:
-                out.add("factor_change", f["change"], subject, of="foil")
-    nearest = values.get("nearest")
-    if nearest is not None and nearest["found"]:
-        out.add("allocation_changes", nearest["distance"], of="nearest")
-        if nearest["same_as_system"]:
-            out.add("makespan", values["system"].makespan, of="system")
-        _schedule(out, nearest, "nearest", values["style"])
-        if values["style"] != "paper" and not nearest["same_as_system"]:
+        for f in values.others:
+            subject = f"{f.kind}/{f.subject or ''}"
+            if f.numeric:
+                out.add("factor", f.system, subject, of="system")
+                out.add("factor", f.foil, subject, of="foil")
+            if f.change is not None:
+                out.add("factor_change", f.change, subject, of="foil")
+    nearest = values.nearest
+    if nearest is not None and nearest.found:
+        out.add("allocation_changes", nearest.distance, of="nearest")
+        if nearest.same_as_system and values.system.makespan is not None:
+            out.add("makespan", values.system.makespan, of="system")
+        _schedule(out, nearest, "nearest", values.style)
+        if values.style != "paper" and not nearest.same_as_system:
             _operator(out, nearest, "nearest")
-    if values["equivalent"] or (nearest is not None and nearest["equivalent"]):
-        out.add("threshold", values["threshold"])
+    if values.equivalent or (nearest is not None and nearest.equivalent):
+        out.add("threshold", values.threshold)
     return out.items
 
 
-def _operator(out: _Claims, view: dict[str, Any], of: str) -> None:
+def _operator(out: _Claims, view: Comparison, of: str) -> None:
     """What the operator's wording adds: the lead, the teams' sums, the task lines."""
-    lead = view.get("lead")
+    lead = view.lead
     if lead is not None:
-        out.add("makespan", lead["system"], of="system")
-        out.add("makespan", lead["foil"], of=of)
-        out.add("makespan_difference", lead["difference"], of=of)
-        out.add("makespan_change", lead["change"], of=of)
-        if lead["verdict"] == "same" and not lead["equal"] and lead["within"]:
-            out.add("threshold", lead["threshold"])
-        d = lead["driver"]
-        if d is not None and lead["show_driver"]:
-            quantity, subject = ("travel", d["robot"]) if d["kind"] == "travel" else ("task_time", d["task"])
-            out.add(quantity, d["system"], subject, of="system")
-            out.add(quantity, d["foil"], subject, of=of)
-    for c in view["capabilities"]:
-        for team, which in ((c["system_team"], "system"), (c["foil_team"], of)):
-            for s in team["sums"]:
-                out.add("provided", s["amount"], f"{team['task']}.{s['trait']}", of=which)
-    for line in view["task_lines"]:
-        if line["time"] is not None:
-            t = line["time"]
-            out.add("task_time", t["system"], t["subject"], of="system")
-            out.add("task_time", t["foil"], t["subject"], of=of)
-            out.add("task_time_change", t["change"], t["subject"], of=of)
-        if line["start"] is not None:
-            out.add("start", line["start"]["system"], line["task"], of="system")
-            out.add("start", line["start"]["foil"], line["task"], of=of)
-    for r in view["robots"]:
-        if not r["listed"]:
+        out.add("makespan", lead.system, of="system")
+        out.add("makespan", lead.foil, of=of)
+        out.add("makespan_difference", lead.difference, of=of)
+        out.add("makespan_change", lead.change, of=of)
+        if lead.verdict == "same" and not lead.equal and lead.within:
+            out.add("threshold", lead.threshold)
+        d = lead.driver
+        if d is not None and lead.show_driver:
+            if isinstance(d, TravelDriver):
+                quantity, subject = "travel", d.robot
+            else:  # a task's pace
+                quantity, subject = "task_time", d.task
+            out.add(quantity, d.system, subject, of="system")
+            out.add(quantity, d.foil, subject, of=of)
+    for c in view.capabilities:
+        for team, which in ((c.system_team, "system"), (c.foil_team, of)):
+            for s in team.sums:
+                out.add("provided", s.amount, f"{team.task}.{s.trait}", of=which)
+    for line in view.task_lines:
+        if line.time is not None:
+            t = line.time
+            out.add("task_time", t.system, t.subject, of="system")
+            out.add("task_time", t.foil, t.subject, of=of)
+            out.add("task_time_change", t.change, t.subject, of=of)
+        if line.start is not None:
+            out.add("start", line.start.system, line.task, of="system")
+            out.add("start", line.start.foil, line.task, of=of)
+    for r in view.robots:
+        if not r.listed:
             continue
-        out.add("robot_makespan", r["system"], r["robot"], of="system")
-        out.add("robot_makespan", r["foil"], r["robot"], of=of)
-        _parts(out, r, of, "shown")
+        out.add("robot_makespan", r.system, r.robot, of="system")
+        out.add("robot_makespan", r.foil, r.robot, of=of)
+        _parts(out, r, of, shown=True)
 
 
+def _parts(out: _Claims, r: RobotView, of: str, shown: bool) -> None:
+    """A robot's travel, work and waiting (and its distance) where the text shows them: each
+    ``shown`` part (the operator's time lines), else each critical one (the schedule)."""
+    for name, part in zip(PARTS, r.parts.all(), strict=True):
+        if (part.shown if shown else part.critical):
+            out.add(name, part.system, r.robot, of="system")
+            out.add(name, part.foil, r.robot, of=of)
+    travel = r.parts.travel
+    if (travel.shown if shown else travel.critical):
+        out.add("distance", travel.distance_system, r.robot, of="system")
+        out.add("distance", travel.distance_foil, r.robot, of=of)
 
-def _parts(out: _Claims, r: dict[str, Any], of: str, key: str) -> None:
-    """A robot's travel, work and waiting (and its distance) where ``key`` says the text shows them."""
-    for name in PARTS:
-        part = r["parts"][name]
-        if part[key]:
-            out.add(name, part["system"], r["robot"], of="system")
-            out.add(name, part["foil"], r["robot"], of=of)
-    if r["parts"]["travel"][key]:
-        out.add("distance", r["parts"]["travel"]["distance_system"], r["robot"], of="system")
-        out.add("distance", r["parts"]["travel"]["distance_foil"], r["robot"], of=of)
 
-def _schedule(out: _Claims, view: dict[str, Any], of: str, style: str) -> None:
+def _schedule(out: _Claims, view: Comparison, of: str, style: str) -> None:
     """The makespans, the shown robots and their tasks of one comparison with S."""
-    for f in view["critical"]:  # a pack may print any critical time, as a --template-dir might
+    for f in view.critical:  # a pack may print any critical time, as a --template-dir might
         if f.kind in ("makespan", "task_time", "robot_makespan"):
             out.add(f.kind, f.system, f.subject, of="system")
             out.add(f.kind, f.foil, f.subject, of=of)
             if f.change is not None:
                 out.add(f"{f.kind}_change", f.change, f.subject, of=of)
-    span = view["makespan"]
+    span = view.makespan
     if span is not None:
-        out.add("makespan", span["system"], of="system")
-        out.add("makespan", span["foil"], of=of)
-        out.add("makespan_change", span["change"], of=of)
-    for r in view["robots"]:
-        if not r["shown"]:
+        out.add("makespan", span.system, of="system")
+        out.add("makespan", span.foil, of=of)
+        out.add("makespan_change", span.change, of=of)
+    for r in view.robots:
+        if not r.shown:
             continue
-        out.add("robot_makespan", r["system"], r["robot"], of="system")
-        out.add("robot_makespan", r["foil"], r["robot"], of=of)
-        if not r["infinite"]:
-            out.add("robot_makespan_change", r["change"], r["robot"], of=of)
-        for t in r["critical_tasks"]:
-            out.add("task_time_change", t["change"], t["subject"], of=of)
+        out.add("robot_makespan", r.system, r.robot, of="system")
+        out.add("robot_makespan", r.foil, r.robot, of=of)
+        if not r.infinite:
+            out.add("robot_makespan_change", r.change, r.robot, of=of)
+        for t in r.critical_tasks:
+            out.add("task_time_change", t.change, t.subject, of=of)
         if style == "paper":
             continue
-        if r["critical"]:
-            _parts(out, r, of, "critical")
-        for s in r["starts"]:
-            out.add("start", s["system"], s["task"], of="system")
-            out.add("start", s["foil"], s["task"], of=of)
+        if r.critical:
+            _parts(out, r, of, shown=False)
+        for s in r.starts:
+            out.add("start", s.system, s.task, of="system")
+            out.add("start", s.foil, s.task, of=of)
 
 
 def _point(domain: Domain, out: _Claims, point: Sequence[float]) -> None:

@@ -15,25 +15,25 @@ class CemrsComparator:
     change ``(x' - x) / x``.
     """
 
-    def compare(self, domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
-        factors = allocation_factors(domain, system, foil)
-        if not (system.feasible and foil.feasible):
+    def compare(self, domain: Domain, system: Solution, foil_solution: Solution) -> list[Factor]:
+        factors = allocation_factors(domain, system, foil_solution)
+        if not (system.feasible and foil_solution.feasible):
             return factors
-        if system.makespan is None or foil.makespan is None:
+        if system.makespan is None or foil_solution.makespan is None:
             return factors
-        factors.append(_timed("makespan", None, system.makespan, foil.makespan))
+        factors.append(_timed("makespan", None, system.makespan, foil_solution.makespan))
         for task in domain.tasks:
-            if task.name in system.tasks and task.name in foil.tasks:
+            if task.name in system.tasks and task.name in foil_solution.tasks:
                 factors.append(_timed("task_time", task.name, system.task_time(task.name),
-                                      foil.task_time(task.name)))
+                                      foil_solution.task_time(task.name)))
         for robot in domain.robots:
             factors.append(_timed("robot_makespan", robot.name, system.robot_makespan(robot.name),
-                                  foil.robot_makespan(robot.name)))
+                                  foil_solution.robot_makespan(robot.name)))
         return factors
 
 
-def allocation_factors(domain: Domain, system: Solution, foil: Solution) -> list[Factor]:
-    a, b = system.alloc(domain), foil.alloc(domain)
+def allocation_factors(domain: Domain, system: Solution, foil_solution: Solution) -> list[Factor]:
+    a, b = system.alloc(domain), foil_solution.alloc(domain)
     return [
         Factor(kind="allocation", subject=t.name, system=list(a.coalition(t.name)),
                foil=list(b.coalition(t.name)), change=None)

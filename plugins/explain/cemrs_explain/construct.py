@@ -50,7 +50,7 @@ def construct(domain: Domain, system: Solution, questions: Sequence[Question],
     names = [t.name for t in domain.tasks]
     own = merge_causes(coverage_causes(domain, application.allocation),
                        precedence_causes(names, domain.precedence, application.orders))
-    # The session's planner is checked: S' keeps A' and the asked orders, or says why not.
+    # The pipeline's planner is checked: S' keeps A' and the asked orders, or says why not.
     attempt = planner.complete(domain, application.allocation, list(application.orders) or None)
     causes = merge_causes(own, attempt.causes)
     if attempt.feasible and not causes:

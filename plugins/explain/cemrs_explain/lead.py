@@ -11,10 +11,11 @@ or task: when they do and the plan is worse, the evidence that follows already s
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import Literal
 
 from cemrs_core.plugin import Domain, Entry, Instead, Order, Question, Solution, Why, WhyNot, relative_change
 from cemrs_explain.timeline import robot_parts
+from cemrs_explain.values import Driver, Lead, PaceDriver, PaceSlowest, TaskTimeView, TimedView, TravelDriver
 
 SHOWN = 60 * 0.05  # seconds: a difference under this prints as 0.0 min
 
@@ -41,21 +42,22 @@ def asked(questions: Sequence[Question]) -> tuple[list[str], list[str]]:
 
 
 def lead_view(domain: Domain, system: Solution, other: Solution, questions: Sequence[Question],
-              task_views: Sequence[dict[str, Any]], threshold: float, better: bool,
-              span: dict[str, Any] | None) -> dict[str, Any] | None:
+              task_views: Sequence[TaskTimeView], threshold: float, better: bool,
+              span: TimedView | None) -> Lead | None:
     """What the first line or two of an answer say about ``other`` against S, from the
     makespan factor ``span`` (None when the comparator gave none: then no lead). Worse means
     the filter marked the makespan critical; ``within``: the change is within Z."""
     if span is None:
         return None
-    a, b = float(span["system"]), float(span["foil"])
+    a, b = float(span.system), float(span.foil)
     change = relative_change(a, b)
     equal = printed_equal(a, b)
+    verdict: Literal["worse", "same", "better"]
     if equal:
         verdict = "same"
     elif better:
         verdict = "better"
-    elif span["critical"] and b > a:
+    elif span.critical and b > a:
         verdict = "worse"
     else:
         verdict = "same"
@@ -64,50 +66,47 @@ def lead_view(domain: Domain, system: Solution, other: Solution, questions: Sequ
     touched = driver is not None and touches(driver, tasks, robots, system, other)
     coalition_tasks = [t for t in tasks if any(isinstance(q, WhyNot | Why | Instead) and q.task == t
                                                for q in questions)]
-    return {
-        "verdict": verdict, "equal": equal, "system": a, "foil": b, "difference": b - a, "change": change,
-        "longer": b > a, "threshold": threshold, "within": abs(change) <= threshold,
-        "driver": driver, "touched": touched,
-        "asked_tasks": coalition_tasks,
-        "show_driver": driver is not None and (verdict != "worse" or not touched),
-    }
+    return Lead(verdict=verdict, equal=equal, system=a, foil=b, difference=b - a, change=change,
+                longer=b > a, threshold=threshold, within=abs(change) <= threshold, driver=driver,
+                touched=touched, asked_tasks=coalition_tasks,
+                show_driver=driver is not None and (verdict != "worse" or not touched))
 
 
-def touches(driver: dict[str, Any], tasks: Sequence[str], robots: Sequence[str], system: Solution,
+def touches(driver: Driver, tasks: Sequence[str], robots: Sequence[str], system: Solution,
             other: Solution) -> bool:
     """Whether the questions name the driver's robot or task, or a task its robot does."""
-    if driver["kind"] == "pace":
-        return driver["task"] in tasks or any(s["robot"] in robots for s in driver["slowest"])
-    robot = driver["robot"]
+    if isinstance(driver, PaceDriver):
+        return driver.task in tasks or any(s.robot in robots for s in driver.slowest)
+    robot = driver.robot
     routes = [s.robots[robot].route for s in (system, other) if robot in s.robots]
     return robot in robots or any(t in tasks for route in routes for t in route)
 
 
 def largest_difference(domain: Domain, system: Solution, other: Solution,
-                       task_views: Sequence[dict[str, Any]]) -> dict[str, Any] | None:
+                       task_views: Sequence[TaskTimeView]) -> Driver | None:
     """The travel or pace change that moves the most time, if one shows (see the module)."""
-    best: dict[str, Any] | None = None
+    best: Driver | None = None
     for robot in domain.robots:
-        x, y = robot_parts(system, robot.name)["travel"], robot_parts(other, robot.name)["travel"]
-        if abs(y - x) >= SHOWN and not printed_equal(x, y) and (best is None or abs(y - x) > best["effect"]):
+        x, y = robot_parts(system, robot.name).travel, robot_parts(other, robot.name).travel
+        if abs(y - x) >= SHOWN and not printed_equal(x, y) and (best is None or abs(y - x) > best.effect):
             rtype = robot.type
-            best = {"kind": "travel", "robot": robot.name, "type": rtype, "speed": domain.robot_types[rtype].speed,
-                    "entry": Entry("speed", rtype).path, "system": x, "foil": y, "effect": abs(y - x)}
+            best = TravelDriver(robot=robot.name, type=rtype, speed=domain.robot_types[rtype].speed,
+                                entry=Entry("speed", rtype).path, system=x, foil=y, effect=abs(y - x))
     for t in task_views:
-        if not t["slowest_changed"]:
+        if not t.slowest_changed or t.slowest_system is None or t.slowest_foil is None or t.subject is None:
             continue
-        x, y = t["system"], t["foil"]
-        if abs(y - x) >= SHOWN and not printed_equal(x, y) and (best is None or abs(y - x) > best["effect"]):
-            pair = [t["slowest_system"], t["slowest_foil"]]
-            best = {"kind": "pace", "task": t["subject"], "system": x, "foil": y, "effect": abs(y - x),
-                    "slowest": [{**s, "entry": Entry("speed", s["type"]).path} for s in pair]}
+        x, y = t.system, t.foil
+        if abs(y - x) >= SHOWN and not printed_equal(x, y) and (best is None or abs(y - x) > best.effect):
+            pair = [t.slowest_system, t.slowest_foil]
+            best = PaceDriver(task=t.subject, system=x, foil=y, effect=abs(y - x),
+                              slowest=[PaceSlowest(**vars(s), entry=Entry("speed", s.type).path) for s in pair])
     return best
 
 
-def driver_entries(driver: dict[str, Any] | None) -> list[Entry]:
+def driver_entries(driver: Driver | None) -> list[Entry]:
     """The speeds the lead's largest difference shows."""
     if driver is None:
         return []
-    if driver["kind"] == "travel":
-        return [Entry("speed", driver["type"])]
-    return [Entry("speed", s["type"]) for s in driver["slowest"]]
+    if isinstance(driver, TravelDriver):
+        return [Entry("speed", driver.type)]
+    return [Entry("speed", s.type) for s in driver.slowest]

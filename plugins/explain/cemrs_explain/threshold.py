@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from cemrs_core.plugin import Factor
+from cemrs_core.plugin import Factor, exceeds
 
 
 class ThresholdFilter:
@@ -16,12 +16,4 @@ class ThresholdFilter:
     def select(self, factors: Sequence[Factor], threshold: float) -> list[Factor]:
         if not threshold >= 0 or math.isinf(threshold):
             raise ValueError(f"threshold Z must be a finite number >= 0, got {threshold}")
-        return [f.model_copy(update={"critical": is_critical(f, threshold)}) for f in factors]
-
-
-def is_critical(factor: Factor, threshold: float) -> bool:
-    # A factor without a relative change (an allocation, or a comparator's own kind of
-    # non-numeric difference) is a difference in itself.
-    if factor.change is None:
-        return True
-    return abs(factor.change) > threshold
+        return [f.model_copy(update={"critical": exceeds(f.change, threshold)}) for f in factors]
