@@ -23,6 +23,7 @@ nav:
       - planner-exact.md
   - Plugin authors:
       - plugins.md
+      - architecture.md
       - write-a-planner.md
       - new-plugin.md
       - template-packs.md

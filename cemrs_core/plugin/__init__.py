@@ -42,8 +42,10 @@ if TYPE_CHECKING:
     from cemrs_core.base.lazy import deferred_module, lazy_getattr
     from cemrs_core.base.limits import MAX_COORD
     from cemrs_core.base.safeio import check_target, load_json, read_text, write_atomic
+    from cemrs_core.kit.cpsat import Arcs, Membership, add_coverage, coalitions_of, cp_model, routes_of
     from cemrs_core.kit.deadline import Deadline, OutOfTime, PathsTimeout, paths_deadline, time_left
     from cemrs_core.kit.paths import PathPlan, ShortestPaths
+    from cemrs_core.kit.polyline import shortcut
     from cemrs_core.kit.schedule import schedule_allocation
     from cemrs_core.model.causes import (
         Cause,
@@ -78,6 +80,7 @@ if TYPE_CHECKING:
         Revealed,
         Segment,
         describe_cause_in,
+        exceeds,
         relative_change,
         reveal,
     )
@@ -95,6 +98,7 @@ if TYPE_CHECKING:
     )
     from cemrs_core.model.rules import (
         EPS,
+        compositions,
         coverage_causes,
         covers,
         deficits,
@@ -106,6 +110,7 @@ if TYPE_CHECKING:
         Allocation,
         Leg,
         PlanShape,
+        PlanStats,
         RobotPlan,
         Solution,
         TaskPlan,
@@ -117,6 +122,7 @@ if TYPE_CHECKING:
         ExplainerSpec,
         FilterSpec,
         OperatorSpec,
+        PlannerMaker,
         PlannerSpec,
         ReaderResult,
         ScenarioReaderSpec,

@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from cemrs_core.base.errors import ScenarioError
+from cemrs_core.model.rules import unmeetable
 from cemrs_core.scenarios.loader import builtin_names, load_scenario, save_scenario
 
 
@@ -158,7 +159,7 @@ def test_missing_file_lists_builtins():
 def test_unmeetable_requirement_is_a_warning(tmp_path, tiny, caplog):
     tiny["tasks"][0]["requires"]["capacity"] = 500
     d = load_scenario(write(tmp_path, tiny))
-    assert d.unmeetable() == [("A", "capacity", 500.0, 10.0)]
+    assert unmeetable(d) == [("A", "capacity", 500.0, 10.0)]
     assert "task A requires capacity 500 but the whole team provides 10" in caplog.text
 
 
@@ -196,6 +197,6 @@ def test_builtin_scenarios_are_the_papers_domain():
         assert sorted(d.precedence) == sorted((camp, h) for h in humans)
         x0, y0, x1, y1 = d.map.bounds
         assert 2000 <= max(x1 - x0, y1 - y0) <= 5000 and len(d.map.obstacles) >= 5
-        assert not d.unmeetable()
+        assert not unmeetable(d)
         layouts.add((tuple(r.start for r in d.robots), tuple(t.origin for t in d.tasks)))
     assert len(layouts) == len(names)  # robots and tasks placed differently in each

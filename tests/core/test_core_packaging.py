@@ -15,7 +15,7 @@ DISTS = {
     "cemrs": ROOT,
     "cemrs_core": ROOT / "cemrs_core",
     "cemrs_itags": ROOT / "plugins" / "itags",
-    "cemrs_explain": ROOT / "plugins" / "cemrs",
+    "cemrs_explain": ROOT / "plugins" / "explain",
     "cemrs_cmaoe": ROOT / "plugins" / "cmaoe",
     "cemrs_templates_en": ROOT / "plugins" / "templates_en",
     "cemrs_operators": ROOT / "plugins" / "operators",
