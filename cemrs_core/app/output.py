@@ -29,6 +29,9 @@ def dumps(data: dict[str, Any]) -> str:
 
 def plan_json(scenario: str, planner: str, solution: Solution, no_timings: bool,
               domain: Domain | None = None) -> dict[str, Any]:
+    """The JSON document of ``cemrs plan`` (docs/reference/json.md): the solution, with the
+    entries of D its causes reveal when ``domain`` is given; ``no_timings`` leaves out
+    wall-clock seconds, so the same input gives the same bytes."""
     from cemrs_core.model.explanation import revealed_by_causes
 
     revealed = revealed_by_causes(domain, solution.causes) if domain is not None else []
@@ -42,6 +45,7 @@ def plan_json(scenario: str, planner: str, solution: Solution, no_timings: bool,
 
 
 def explain_json(scenario: str, planner: str, threshold: float, e: Explanation, no_timings: bool) -> dict[str, Any]:
+    """The JSON document of ``cemrs explain`` (docs/reference/json.md) for explanation ``e``."""
     return {
         "scenario": scenario,
         "planner": planner,

@@ -37,6 +37,8 @@ def _is_format_1(path: Path, data: bytes) -> bool:
 
 
 def open_scenario(ref: str, plugins: Plugins, options: dict[str, Any] | None = None) -> Domain:
+    """D from a SCENARIO argument: a built-in name, a format-1 file, or a file one of the
+    installed scenario readers takes (``options`` go to that reader)."""
     check_path(ref, "scenario")
     path = Path(ref)
     if not path.is_file():
