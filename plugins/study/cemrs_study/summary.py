@@ -1,4 +1,4 @@
-"""The numbers of a study: per explainer x operator x Z, and Wilcoxon tests between explainers.
+"""The numbers of a study: per explainer x operator x Z, and paired tests between explainers and operators.
 
 Every number is computed from ``RunRow``s as ``cemrs_core.app.scoring`` defines them. Runs whose
 ``error`` is set are counted as failed and left out of every other number. Floats are rounded
@@ -15,6 +15,7 @@ from itertools import combinations
 from typing import Any
 
 from cemrs_core.app import RunRow
+from cemrs_study import stats
 
 # (metric, RunRow count field, words): the paper's three remaining-error percentages.
 KINDS: tuple[tuple[str, str, str], ...] = (
@@ -141,6 +142,7 @@ def summarise_group(key: Key, rows: Sequence[RunRow]) -> dict[str, Any]:
         "changing": _pooled(ok, "changing"),
         "costly": _pooled(ok, "costly"),
         "IDP_pct": _pct(r.IDP for r in ok), "IDA_pct": _pct(r.IDA for r in ok),
+        "called_right_with_error_left": _called_right(ok),
     }
     for metric in ("RTE", "TRE", "RSE", "fixed_pct", "changing_fixed_pct", "costly_fixed_pct", "extraneous", "UE"):
         group[metric] = stat(values(ok, metric))
@@ -148,6 +150,14 @@ def summarise_group(key: Key, rows: Sequence[RunRow]) -> dict[str, Any]:
         xs = values(ok, metric)
         group[metric] = {**stat(xs), "total": int(sum(xs))}
     return group
+
+
+def _called_right(rows: Sequence[RunRow]) -> dict[str, Any]:
+    """Runs that ended with an entry of D still wrong in which the operator called D right (IDA 0):
+    what IDA hides, since an operator left looking at a wrong plan says so and scores 1."""
+    left = [r for r in rows if r.remaining > 0 and r.IDA is not None]
+    called = sum(1 for r in left if r.IDA == 0)
+    return {"runs": len(left), "called_right": called, "pct": rnd(100.0 * called / len(left)) if left else None}
 
 
 def _pooled(rows: Sequence[RunRow], field: str) -> dict[str, Any]:
@@ -158,42 +168,86 @@ def _pooled(rows: Sequence[RunRow], field: str) -> dict[str, Any]:
     return {"runs": len(counted), "injected": n, "fixed": fixed, "fixed_pct": rnd(100.0 * fixed / n) if n else None}
 
 
-def wilcoxon(a: Sequence[float], b: Sequence[float], name_a: str, name_b: str,
-             what: str) -> tuple[float | None, float | None, str]:
-    """Rank-sum test (scipy.stats.ranksums) of a against b, or None and why it was not run.
-
-    A side with no value has nothing to rank. When every value on both sides is the same the
-    ranks carry no information (the statistic is 0 by construction), so no p is given either.
-    One constant side against a varying one is a proper test and is run.
-    """
-    for name, xs in ((name_a, a), (name_b, b)):
-        if not xs:
-            return None, None, f"no {name} run with {what}"
-    if len(set(a) | set(b)) == 1:
-        return None, None, f"every value is {rnd(a[0])} on both sides"
-    from scipy.stats import ranksums  # scipy when a test is run, not when the CLI starts
-
-    result = ranksums(a, b)
-    return rnd(float(result.statistic)), rnd(float(result.pvalue)), ""
-
-
 _APPLIES = {"RTE": "robot-trait errors", "TRE": "task-requirement errors", "RSE": "robot-speed errors",
             "fixed_pct": "errors", "extraneous": "errors"}
+PairKey = tuple[str, str, int]  # (scenario, type, seed): runs with the same key worked the same corrupted scenario
+
+
+def paired_values(rows: Iterable[RunRow], metric: str) -> dict[PairKey, float]:
+    """The metric by (scenario, type, seed); a key two runs of one side share pairs with nothing."""
+    seen: dict[PairKey, float] = {}
+    twice: set[PairKey] = set()
+    for r in rows:
+        v = VALUES[metric](r)
+        if v is None:
+            continue
+        key = (r.scenario, r.kind, r.seed)
+        if key in seen:
+            twice.add(key)
+        seen[key] = v
+    return {k: v for k, v in seen.items() if k not in twice}
+
+
+def compare(rows_a: Sequence[RunRow], rows_b: Sequence[RunRow], metric: str, a: str, b: str) -> dict[str, Any]:
+    """One metric of side a against side b: Wilcoxon signed-rank on the runs that pair, the
+    Mann-Whitney U test when none does; the effect and its bootstrap CI (a higher: positive)."""
+    xa, xb = values(rows_a, metric), values(rows_b, metric)
+    entry: dict[str, Any] = {"metric": metric, "a": a, "b": b, "n_a": len(xa), "n_b": len(xb)}
+    empty = next((name for name, xs in ((a, xa), (b, xb)) if not xs), None)
+    if empty is not None:
+        return {**entry, "paired": False, "test": None, "n": 0, "n_differ": None, "unpaired": len(xa) + len(xb),
+                "zero_method": None, **_untested(f"no {empty} run with {_APPLIES[metric]}")}
+    pa, pb = paired_values(rows_a, metric), paired_values(rows_b, metric)
+    common = sorted(pa.keys() & pb.keys())
+    if common:
+        ya, yb = [pa[k] for k in common], [pb[k] for k in common]
+        outcome = stats.signed_rank(ya, yb)
+        unpaired = len(xa) + len(xb) - 2 * len(common)
+        entry |= {"paired": True, "n": len(common), "n_differ": sum(1 for x, y in zip(ya, yb, strict=True) if x != y),
+                  "unpaired": unpaired, "zero_method": stats.ZERO_METHOD}
+    else:
+        ya, yb = xa, xb
+        outcome = stats.rank_sum(ya, yb)
+        entry |= {"paired": False, "n": len(ya) + len(yb), "n_differ": None, "unpaired": len(ya) + len(yb),
+                  "zero_method": None}
+    got = outcome.as_dict()
+    if entry["paired"] and entry["unpaired"] and not got["note"]:
+        k = entry["unpaired"]
+        got["note"] = f"{k} run{'s' * (k > 1)} without a partner left out"
+    return {**entry, **got, "statistic": rnd(got["statistic"]), "p": rnd(got["p"]), "effect": rnd(got["effect"]),
+            "effect_ci": None if got["effect_ci"] is None else [rnd(x) for x in got["effect_ci"]],
+            "mean_a": rnd(statistics.fmean(ya)), "mean_b": rnd(statistics.fmean(yb))}
+
+
+def _untested(note: str) -> dict[str, Any]:
+    return {"p_method": "", "statistic": None, "p": None, "effect": None, "effect_name": None, "effect_ci": None,
+            "effect_ci_method": "", "mean_a": None, "mean_b": None, "note": note}
+
+
+def _family(entries: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Holm's correction across the metrics of one comparison (one table); marks on the adjusted p."""
+    for entry, adjusted in zip(entries, stats.holm([e["p"] for e in entries]), strict=True):
+        entry["p_holm"] = rnd(adjusted)
+        entry["mark"] = stats.mark(entry["p_holm"])
+    return entries
 
 
 def tests(by_key: dict[Key, list[RunRow]]) -> list[dict[str, Any]]:
-    """Each pair of explainers, for each operator and Z, on each metric of ``TESTED``."""
-    blocks: dict[tuple[str, float], dict[str, list[RunRow]]] = {}
-    for key, rows in by_key.items():
-        blocks.setdefault((key.operator, key.threshold), {})[key.explainer] = [r for r in rows if not r.error]
+    """Each pair of explainers for each operator and Z, then each pair of operators for each
+    explainer and Z, on each metric of ``TESTED``; Holm's correction within each pair's metrics."""
+    ok = {k: [r for r in rows if not r.error] for k, rows in by_key.items()}
     out: list[dict[str, Any]] = []
-    for (operator, threshold), by_explainer in sorted(blocks.items()):
-        for a, b in combinations(sorted(by_explainer), 2):
-            for metric in TESTED:
-                xa, xb = values(by_explainer[a], metric), values(by_explainer[b], metric)
-                statistic, p, note = wilcoxon(xa, xb, a, b, _APPLIES[metric])
-                out.append({"operator": operator, "threshold": threshold, "a": a, "b": b, "metric": metric,
-                            "n_a": len(xa), "n_b": len(xb), "statistic": statistic, "p": p, "note": note})
+    for compared in ("explainers", "operators"):
+        blocks: dict[tuple[str, float], dict[str, list[RunRow]]] = {}
+        for key, rows in ok.items():
+            held, side = (key.operator, key.explainer) if compared == "explainers" else (key.explainer, key.operator)
+            blocks.setdefault((held, key.threshold), {})[side] = rows
+        for (held, threshold), sides in sorted(blocks.items()):
+            fixed = {"operator": held, "explainer": None} if compared == "explainers" else \
+                {"operator": None, "explainer": held}
+            for a, b in combinations(sorted(sides), 2):
+                out += _family([{"compared": compared, **fixed, "threshold": threshold,
+                                 **compare(sides[a], sides[b], metric, a, b)} for metric in TESTED])
     return out
 
 
@@ -202,7 +256,7 @@ def summarise(rows: Sequence[RunRow]) -> dict[str, Any]:
     by_key = groups(rows)
     ok = [r for r in rows if not r.error]
     return {
-        "format": 1,
+        "format": 2,
         "runs": len(rows), "failed": len(rows) - len(ok),
         "runs_with_errors": sum(1 for r in ok if injected(r) > 0),
         "scenarios": len({r.scenario for r in rows}), "seeds": len({r.seed for r in rows}),
