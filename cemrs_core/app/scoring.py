@@ -17,7 +17,10 @@ so both write the same numbers:
   of those are still wrong at the end. An error that changes no plan is one no operator who
   judges plans can see; the errors that do are what an explanation can be asked about;
 - costly, costly_wrong: of those, the ones whose plan, re-timed under D*, is infeasible or
-  of another makespan than S* (the rest only tip the planner between equally good plans).
+  of another makespan than S* (the rest only tip the planner between equally good plans);
+- fixed_after: the injected errors set right after 0, 1, ..., foils questions (each count
+  taken after the repairs that followed that question), ';'-separated; empty when the run
+  did not record it (a failed run, the console's study mode, a CSV of an earlier version).
 """
 
 from __future__ import annotations
@@ -120,14 +123,25 @@ class RunRow:
     costly: int | None = None  # of the changing ones, those whose plan D* scores differently
     costly_wrong: int | None = None  # of those, still wrong at the end
     error: str = ""
+    # after ``error``, so that the columns before it keep their places in the CSV
+    fixed_after: str = ""  # injected errors right after 0, 1, ..., foils questions: "0;2;2;3"
 
     @classmethod
     def of(cls, s: Score, *, scenario: str, kind: str, explainer: str, operator: str, seed: int,
-           threshold: float, foils: int, words: float | None = None, critical: float | None = None) -> RunRow:
+           threshold: float, foils: int, words: float | None = None, critical: float | None = None,
+           fixed_after: Sequence[int] | None = None) -> RunRow:
+        """``fixed_after``: the injected errors right after each number of questions, from 0 to ``foils``."""
+        if fixed_after is not None and len(fixed_after) != foils + 1:
+            raise ValueError(f"fixed_after has {len(fixed_after)} counts for {foils} questions (needs foils + 1)")
         return cls(scenario, kind, explainer, operator, seed, threshold, s.injected["robot"], s.injected["task"],
                    s.injected["speed"], s.percent("robot"), s.percent("task"), s.percent("speed"), s.remaining,
                    s.introduced, s.repairs, s.extraneous, s.ue, s.idp, s.ida, foils, words, critical,
-                   s.changing, s.changing_wrong, s.costly, s.costly_wrong)
+                   s.changing, s.changing_wrong, s.costly, s.costly_wrong,
+                   fixed_after="" if fixed_after is None else ";".join(str(n) for n in fixed_after))
+
+    def fixed_by_question(self) -> list[int] | None:
+        """``fixed_after`` as numbers (index k: after k questions); None when not recorded."""
+        return [int(n) for n in self.fixed_after.split(";")] if self.fixed_after else None
 
     def as_csv(self) -> dict[str, str]:
         """Strings as the CSV holds them: fixed decimals, empty for 'not applicable'."""
@@ -138,3 +152,5 @@ class RunRow:
 
 
 COLUMNS = tuple(f.name for f in fields(RunRow))
+# added after the first studies were run: a CSV without them is read with them empty
+LATER_COLUMNS = ("fixed_after",)

@@ -4,8 +4,8 @@
 operator sees S and says whether it looks right (IDP); then, until it stops asking or
 its foil budget is spent, it asks a foil (or consults ``diagnose``), reads the answer and
 makes repairs (each one entry, each counted), after which S is planned again; at the end it
-says whether it believes D is right (IDA). The result carries the score and a log of every
-step.
+says whether it believes D is right (IDA). The result carries the score, the injected errors
+set right after each question (``fixed_after``) and a log of every step.
 """
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ class RunResult:
     log: list[dict[str, Any]] = field(default_factory=list)
     answers: list[Answer] = field(default_factory=list)  # the explainer's
     diagnoses: list[Answer] = field(default_factory=list)  # the consultations of diagnose
+    fixed_after: list[int] = field(default_factory=list)  # injected errors right after 0 .. foils questions
 
     @property
     def words(self) -> float | None:
@@ -85,6 +86,12 @@ def changes_plan(planner: Planner, true_domain: Domain, corrupted: Domain,
     return changing, costly
 
 
+def _fixed(truth: Domain, injected: list[Entry], domain: Domain) -> int:
+    """The injected errors ``domain`` has set right now, as ``score`` counts them at the end."""
+    wrong = {e for e, _, _ in differences(domain, truth)}
+    return sum(1 for e in injected if e not in wrong)
+
+
 def _consult(pipeline: Pipeline, domain: Domain, system: Solution, ask: Consult) -> Answer:
     """A diagnosis as the operator reads it: the text, and the values of D it names."""
     result = diagnose(pipeline, domain, system, list(ask.questions), budget=DIAGNOSE_BUDGET, checks=0)
@@ -110,7 +117,13 @@ def run_operator(pipeline: Pipeline, operator: Operator, corrupted: Domain, trut
     answers: list[Answer] = []
     diagnoses: list[Answer] = []
     foils = 0
+    injected = truth.injected()
+    fixed_after = [_fixed(true_domain, injected, domain)]
     while foils < budget:
+        # the count after the last question and its repairs (a refused question included: it
+        # continues before the end of the body), once per question
+        if len(fixed_after) <= foils:
+            fixed_after.append(_fixed(true_domain, injected, domain))
         questions = operator.ask(sight)
         if not questions:
             break
@@ -153,8 +166,10 @@ def run_operator(pipeline: Pipeline, operator: Operator, corrupted: Domain, trut
         if changed:
             system = pipeline.plan(domain)
             sight = Sight.of(domain, system)
+    if len(fixed_after) <= foils:  # the budget ran out: the last question's count
+        fixed_after.append(_fixed(true_domain, injected, domain))
     believed = bool(operator.verdict(sight))
     log.append({"step": "verdict", "believes_right": believed})
     right_before = not differences(corrupted, true_domain)
-    result = score(true_domain, truth.injected(), domain, repairs, said_right, right_before, believed, changing, costly)
-    return RunResult(result, foils, domain, log, answers, diagnoses)
+    result = score(true_domain, injected, domain, repairs, said_right, right_before, believed, changing, costly)
+    return RunResult(result, foils, domain, log, answers, diagnoses, fixed_after)

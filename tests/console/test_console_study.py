@@ -137,3 +137,19 @@ def test_the_console_csv_goes_through_the_study_report(study: tuple[Any, Path], 
     assert [r.operator for r in rows] == ["person", "person"]
     written = write_report(tmp_path / "report", rows)
     assert any(p.name == "report.md" for p in written)
+
+
+def test_a_study_csv_from_before_fixed_after_existed_gets_its_rows_in_its_own_layout(tmp_path: Path) -> None:
+    from cemrs_console.study import EARLIER_COLUMNS
+
+    path = corrupt(tmp_path, "wrong.yaml", errors=(1, 0, 0), seed=3)
+    earlier = tmp_path / "console.runs.csv"
+    earlier.write_text(",".join(EARLIER_COLUMNS) + "\n", encoding="utf-8")  # a participant's rows were here
+    c = client(tmp_path, str(path))
+    sid = session(c, "wrong.yaml", label="P08")["id"]
+    post(c, sid, "assess", {"looks_correct": False})
+    post(c, sid, "finish", {"looks_correct": False})
+    with earlier.open() as f:
+        rows = list(csv.DictReader(f))
+    assert "fixed_after" not in EARLIER_COLUMNS and len(rows) == 1 and tuple(rows[0]) == EARLIER_COLUMNS
+    assert rows[0]["operator"] == "person" and rows[0]["error"] == ""

@@ -39,7 +39,8 @@ def test_run_one_scores_the_run_as_the_harness_does_and_again_the_same_with_warm
     domain, truth = corrupted("sar-5", (0, 5, 0), 3)
     result = run_operator(plugins.pipeline("itags", "cemrs"), plugins.operator("expectant", seed=3), domain, truth)
     assert row == RunRow.of(result.score, scenario="sar-5", kind="5", explainer="cemrs", operator="expectant",
-                            seed=3, threshold=0.1, foils=result.foils, words=result.words, critical=result.critical)
+                            seed=3, threshold=0.1, foils=result.foils, words=result.words, critical=result.critical,
+                            fixed_after=result.fixed_after)
     assert row.foils >= 1 and row.TRE is not None and row.TRE < 100  # the operator fixed something
     assert run_one(spec) == row
 

@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import pytest
 from PIL import Image
-from scipy.stats import ranksums
+from scipy.stats import wilcoxon
 from study_report_support import row, sample_rows
 
 from cemrs_study.report import markdown, unfixed, write_report
@@ -26,14 +26,15 @@ def written(tmp_path_factory):
     return out, write_report(out, sample_rows())
 
 
-NAMES = ["summary.json", "report.md", "remaining_errors.png", "repairs_vs_remaining.png"]
+FIGURES = ["remaining_errors", "fixed_by_question", "repairs_vs_remaining"]
+NAMES = ["summary.json", "report.md", *(f"{stem}.{ext}" for stem in FIGURES for ext in ("pdf", "png"))]
 
 
 def group(summary, explainer, threshold=0.1):
     return next(g for g in summary["groups"] if (g["explainer"], g["threshold"]) == (explainer, threshold))
 
 
-def test_the_four_files_are_written(written, rows):
+def test_the_report_and_each_figure_as_pdf_and_png_are_written(written, rows):
     _, paths = written
     assert [p.name for p in paths] == NAMES
     assert all(p.is_file() and p.stat().st_size > 0 for p in paths)
@@ -78,10 +79,11 @@ def test_fixed_pct_is_over_all_injected_errors():
     ("fixed_pct", [100, 80, 60], [40, 0, 40]),
     ("extraneous", [0, 1, 1], [4, 3, 3]),
 ])
-def test_wilcoxon_is_scipy_ranksums_on_the_same_lists(rows, metric, a, b):
+def test_wilcoxon_is_scipys_signed_rank_on_the_same_pairs(rows, metric, a, b):
     test = next(t for t in summarise(rows)["tests"] if t["metric"] == metric)
-    expected = ranksums(a, b)
+    expected = wilcoxon(a, b, zero_method="pratt")  # a[i], b[i]: the two explainers on seed i
     assert (test["a"], test["b"], test["n_a"], test["n_b"], test["note"]) == ("cemrs", "cmaoe", 3, 3, "")
+    assert (test["paired"], test["test"], test["n"]) == (True, "wilcoxon", 3)
     assert test["statistic"] == pytest.approx(expected.statistic, rel=1e-5)
     assert test["p"] == pytest.approx(expected.pvalue, rel=1e-5)
 
@@ -92,7 +94,7 @@ def test_no_test_when_a_side_is_empty_or_every_value_is_equal():
     tests = {t["metric"]: t for t in summarise(rows)["tests"]}
     assert tests["TRE"]["p"] is None and tests["TRE"]["note"] == "no cemrs run with task-requirement errors"
     assert tests["RSE"]["note"] == "no cemrs run with robot-speed errors"
-    assert tests["RTE"]["statistic"] is None and tests["RTE"]["note"] == "every value is 0.0 on both sides"
+    assert tests["RTE"]["statistic"] is None and tests["RTE"]["note"] == "every pair is equal (2 pairs)"
 
 
 def test_same_rows_same_bytes_whatever_their_order(tmp_path, written, rows):
@@ -101,7 +103,7 @@ def test_same_rows_same_bytes_whatever_their_order(tmp_path, written, rows):
         assert a.read_bytes() == b.read_bytes(), a.name
 
 
-@pytest.mark.parametrize("name", NAMES[2:])
+@pytest.mark.parametrize("name", [f"{stem}.png" for stem in FIGURES])
 def test_figures_are_real_images(written, name):
     with Image.open(written[0] / name) as image:
         image.load()
@@ -119,7 +121,8 @@ def test_report_sets_our_numbers_beside_the_paper(written):
     for figure in ("62.7 ± 23.5", "29.5 ± 9.4", "1.33 ± 0.60", "5.24 ± 5.63", "77.3", "69.7", "18.2", "22.7"):
         assert figure in text
     assert "| errors fixed, % of injected (mean ± sd) | 80.0 ± 20.0 (n=3) | 26.7 ± 23.1 (n=3) |" in text
-    assert f"{rnd(ranksums([0, 50, 0], [100, 100, 100]).pvalue):.4g}" in text
+    p = wilcoxon([0, 50, 0], [100, 100, 100], zero_method="pratt").pvalue
+    assert f"| RTE% | Wilcoxon | 3 pairs (3 differ) | 16.7 | 100.0 | W = 0 | {p:.3g} |" in text
     assert "cmaoe leaves 100% of robot-trait errors unfixed (6 of 6 injected, over 3 runs with errors)" in text
     assert "](remaining_errors.png)" in text and "](repairs_vs_remaining.png)" in text
     assert "repairs = injected − remaining" in text

@@ -24,10 +24,12 @@ from pathlib import Path
 
 from cemrs_console.config import STUDY_OPERATOR
 from cemrs_console.workspace import Workspace
-from cemrs_core.app import COLUMNS, RunRow, builtin_names, changes_plan, score
+from cemrs_core.app import COLUMNS, LATER_COLUMNS, RunRow, builtin_names, changes_plan, score
 from cemrs_core.plugin import CemrsError, differences
 
 CSV_COLUMNS = (*COLUMNS, "planner", "budget")
+# the header of a CSV written before the later columns existed: rows are still added to it
+EARLIER_COLUMNS = tuple(c for c in CSV_COLUMNS if c not in LATER_COLUMNS)
 NO_BUDGET = 0
 
 _csv_lock = threading.Lock()
@@ -70,14 +72,16 @@ def append_row(path: Path, row: RunRow, planner: str) -> None:
     with _csv_lock:
         try:
             new = not path.exists() or path.stat().st_size == 0
+            columns = CSV_COLUMNS
             if not new:
                 with path.open(encoding="utf-8") as f:
-                    header = f.readline().strip().split(",")
-                if tuple(header) != CSV_COLUMNS:
+                    columns = tuple(f.readline().strip().split(","))
+                if columns not in (CSV_COLUMNS, EARLIER_COLUMNS):
                     raise CemrsError(f"{path}: not a runs CSV of this version (its columns differ); "
                                      "move it away or give another --db")
             buffer = io.StringIO()
-            writer = csv.DictWriter(buffer, fieldnames=CSV_COLUMNS, lineterminator="\n")
+            # the console records no per-question history: an earlier CSV loses nothing by its layout
+            writer = csv.DictWriter(buffer, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
             if new:
                 writer.writeheader()
             writer.writerow(values)

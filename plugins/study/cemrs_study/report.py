@@ -1,4 +1,4 @@
-"""The study's report: ``summary.json``, ``report.md`` and the two figures, from the runs' rows.
+"""The study's report: ``summary.json``, ``report.md`` and the figures (PDF and PNG), from the runs' rows.
 
 ``write_report(out, rows)`` is what ``cemrs study`` calls after its runs; it only reads the
 rows, so a report can be rebuilt from a saved ``runs.csv`` (``runner.read_rows``). The same
@@ -10,31 +10,38 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from cemrs_core.app import RunRow
 from cemrs_core.plugin import write_atomic
-from cemrs_study.summary import KINDS, METRIC_WORDS, PAPER, groups, summarise
+from cemrs_study.summary import KINDS, PAPER, groups, summarise
+from cemrs_study.tables import IDA_WORDS, called_right_cell, tests_section
 
 # A kind of error is "mostly unfixed" by an explainer when more than this share of it remains.
 UNFIXED_PCT = 75.0
 _KIND_FIELD = {metric: field.split("_")[0] for metric, field, _ in KINDS}
 _KIND_WORDS = {metric: words for metric, _, words in KINDS}
 
+if TYPE_CHECKING:
+    from cemrs_study.plots import Drawn
+
 
 def write_report(out: Path, rows: Sequence[RunRow]) -> list[Path]:
-    """Write summary.json, report.md, remaining_errors.png and repairs_vs_remaining.png into ``out``."""
+    """Write summary.json, report.md and each figure that shows something (STEM.pdf, STEM.png) into ``out``."""
     from cemrs_study import plots  # matplotlib when a report is drawn, not when the CLI starts
 
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(rows)
-    by_key = groups(rows)
+    drawn = plots.figures(groups(rows), summary["tests"])
     paths = [out / "summary.json", out / "report.md"]
     # Derived from runs.csv and rewritten each run, each through a temporary file and a rename.
     write_atomic(paths[0], json.dumps(summary, sort_keys=True, indent=2, ensure_ascii=False) + "\n", force=True)
-    write_atomic(paths[1], markdown(summary), force=True)
-    paths.append(plots.remaining_errors(out / "remaining_errors.png", by_key, summary["tests"]))
-    paths.append(plots.repairs_vs_remaining(out / "repairs_vs_remaining.png", by_key))
+    write_atomic(paths[1], markdown(summary, drawn), force=True)
+    for figure in drawn:
+        paths += plots.save(figure, out)
+        if figure.figure is None:  # left out now: an earlier report's files of it would contradict report.md
+            for old in (out / f"{figure.stem}.pdf", out / f"{figure.stem}.png"):
+                old.unlink(missing_ok=True)
     return paths
 
 
@@ -78,7 +85,10 @@ _ROWS: list[tuple[str, Any, Any]] = [
     ("extraneous corrections per scenario with errors", lambda g: _ms(g["extraneous"], 2),
      lambda e: _paper("extraneous", e, 2)),
     ("IDP, % right before explanations", lambda g: _num(g["IDP_pct"]), lambda e: _paper("IDP_pct", e)),
-    ("IDA, % right at the end", lambda g: _num(g["IDA_pct"]), lambda e: _paper("IDA_pct", e)),
+    ("IDA, % right at the end (see below: it rewards fixing nothing)", lambda g: _num(g["IDA_pct"]),
+     lambda e: _paper("IDA_pct", e)),
+    ("… runs ending with an error left that the operator called right, % (of those runs)", called_right_cell,
+     lambda e: "—"),
     ("RTE % (robot traits)", lambda g: _ms(g["RTE"]), lambda e: "Fig. 3b"),
     ("TRE % (task requirements)", lambda g: _ms(g["TRE"]), lambda e: "Fig. 3c"),
     ("RSE % (robot speeds)", lambda g: _ms(g["RSE"]), lambda e: "Fig. 3a"),
@@ -88,7 +98,8 @@ _ROWS: list[tuple[str, Any, Any]] = [
 ]
 
 
-def markdown(summary: dict[str, Any]) -> str:
+def markdown(summary: dict[str, Any], figures: Sequence[Drawn] = ()) -> str:
+    """report.md; ``figures`` (``plots.figures``) gives its figures section, none without them."""
     several_ops = len(summary["operators"]) > 1
     several_z = len(summary["thresholds"]) > 1
     lines = ["# CE-MRS study report", "", *_what_was_run(summary), ""]
@@ -106,10 +117,11 @@ def markdown(summary: dict[str, Any]) -> str:
             lines.append(f"| {label} | " + " | ".join(cell(g) for g in block)
                          + f" | {paper('cemrs')} | {paper('cmaoe')} |")
         lines.append("")
-    lines += _tests(summary)
+    lines += [IDA_WORDS, ""]
+    lines += tests_section(summary)
     lines += _remaining(summary, several_ops, several_z)
     lines += _notes(summary, several_ops, several_z)
-    lines += _figures()
+    lines += _figures(figures)
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
@@ -136,22 +148,6 @@ def _blocks(summary: dict[str, Any]) -> list[list[dict[str, Any]]]:
     for g in summary["groups"]:
         blocks.setdefault((g["operator"], g["threshold"]), []).append(g)
     return [blocks[k] for k in sorted(blocks)]
-
-
-def _tests(summary: dict[str, Any]) -> list[str]:
-    out = ["## Wilcoxon rank-sum tests between explainers", "",
-           "`scipy.stats.ranksums` on the per-run values (normal approximation, no tie correction); "
-           "a negative statistic means the first explainer's values rank lower. "
-           "Marks as in the paper: * p < 0.01, ** p < 0.001.", ""]
-    if not summary["tests"]:
-        return out + ["Only one explainer was run: nothing to compare.", ""]
-    out += ["| operator | Z | explainers | metric | n | statistic | p | |", "|---|---|---|---|---|---|---|---|"]
-    for t in summary["tests"]:
-        mark = "" if t["p"] is None else "**" if t["p"] < 0.001 else "*" if t["p"] < 0.01 else ""
-        p = t["note"] if t["p"] is None else f"{t['p']:.4g}"
-        out.append(f"| {t['operator']} | {t['threshold']:g} | {t['a']} vs {t['b']} | {METRIC_WORDS[t['metric']]} | "
-                   f"{t['n_a']} / {t['n_b']} | {_num(t['statistic'], 3)} | {p} | {mark} |")
-    return out + [""]
 
 
 def _remaining(summary: dict[str, Any], several_ops: bool, several_z: bool) -> list[str]:
@@ -199,19 +195,26 @@ def _notes(summary: dict[str, Any], several_ops: bool, several_z: bool) -> list[
     return out + [""]
 
 
-def _figures() -> list[str]:
-    return ["## Figures", "",
-            "![Remaining errors by kind](remaining_errors.png)", "",
-            "[remaining_errors.png](remaining_errors.png), after the paper's Figure 3: for each kind of error, "
-            "RSE% (robot speeds φ), RTE% (robot traits Q) and TRE% (task requirements Y*), the share of the "
-            "injected errors still wrong at the end, per explainer, over the runs where that kind was injected. "
-            "Bars are means, whiskers one sd (clipped to 0-100), dots single runs; lower is better. "
-            "Brackets give the Wilcoxon rank-sum marks.", "",
-            "![Repairs against remaining errors](repairs_vs_remaining.png)", "",
-            "[repairs_vs_remaining.png](repairs_vs_remaining.png), after the paper's Figure 4: one marker per "
-            "run with injected errors (area grows with the runs at the same point), the repairs made against "
-            "the errors left at the end (every entry of D that differs from D*, injected or introduced). "
-            "The dashed line is a perfectly efficient user: every repair sets one wrong entry right and none "
-            "is wasted, so repairs = injected − remaining (one line per number of injected errors). "
-            "No run can fall below it, since each fixed error took at least one repair; a run above it made "
-            "more repairs than it fixed errors. Points further left ended with fewer errors.", ""]
+def _literal(text: str) -> str:
+    """Asterisks as text (D*, the marks), not Markdown emphasis."""
+    return text.replace("*", "\\*")
+
+
+def _figures(figures: Sequence[Drawn]) -> list[str]:
+    """Each drawn figure with its caption (what every mark is), then why any other was left out."""
+    if not figures:
+        return []
+    out = ["## Figures", "",
+           "Each figure is 3.5 in wide, one column of a paper, with no text under 8 pt: the PDF for a paper, "
+           "the PNG (300 dpi) shown here. Operators and explainers are grouped the same way and each explainer "
+           "has the same colour in every figure.", ""]
+    number = 0
+    for f in figures:
+        if f.figure is None:
+            continue
+        number += 1
+        out += [f"![{f.alt}]({f.stem}.png)", "",
+                f"**Figure {number}.** {_literal(f.caption)} Files: [{f.stem}.pdf]({f.stem}.pdf), "
+                f"[{f.stem}.png]({f.stem}.png).", ""]
+    out += [f"- `{f.stem}` ({f.alt.lower()}) is left out: {f.left_out}." for f in figures if f.figure is None]
+    return out + [""]

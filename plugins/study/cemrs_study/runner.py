@@ -10,6 +10,7 @@ the number of workers.
 
 The CSV has the columns ``COLUMNS`` of ``cemrs_core.app.scoring`` plus ``planner`` and
 ``budget``, which a ``RunRow`` does not hold but a spec needs to be told apart on resume.
+A CSV written before a column of ``LATER_COLUMNS`` existed is read with that column empty.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from cemrs_core.app import COLUMNS, Plugins, RunRow, Truth, load_with_truth, parse_ref, run_operator
+from cemrs_core.app import COLUMNS, LATER_COLUMNS, Plugins, RunRow, Truth, load_with_truth, parse_ref, run_operator
 from cemrs_core.plugin import DEFAULTS, CemrsError
 from cemrs_study.corrupt import STUDY_ERRORS, corrupted, study_base
 from cemrs_study.progress import RunProgress
@@ -128,7 +129,7 @@ def run_one(spec: RunSpec) -> RunRow:
         return failed_row(spec, exc, counts)
     return RunRow.of(result.score, scenario=spec.scenario, kind=spec.kind, explainer=spec.explainer,
                      operator=spec.operator, seed=spec.seed, threshold=spec.threshold, foils=result.foils,
-                     words=result.words, critical=result.critical)
+                     words=result.words, critical=result.critical, fixed_after=result.fixed_after)
 
 
 def failed_row(spec: RunSpec, exc: BaseException, counts: tuple[int, int, int] | None = None) -> RunRow:
@@ -250,7 +251,7 @@ _CONVERT = {f.name: _converter(_HINTS[f.name]) for f in fields(RunRow)}
 
 
 def _parse(values: dict[str, str]) -> RunRow:
-    return RunRow(**{name: convert(values[name]) for name, convert in _CONVERT.items()})
+    return RunRow(**{name: convert(values.get(name, "")) for name, convert in _CONVERT.items()})
 
 
 def _reread(row: RunRow) -> RunRow:
@@ -265,7 +266,7 @@ def _records(csv_path: Path, needed: Sequence[str]) -> Iterator[tuple[int, dict[
         raise CemrsError(f"{csv_path}: cannot read: {exc}") from None
     text = text[: text.rfind("\n") + 1]  # every row we write ends with a newline
     reader = csv.DictReader(io.StringIO(text))
-    missing = [c for c in needed if c not in (reader.fieldnames or ())]
+    missing = [c for c in needed if c not in (reader.fieldnames or ()) and c not in LATER_COLUMNS]
     if missing:
         raise CemrsError(f"{csv_path}: not a runs CSV of cemrs study: no column '{missing[0]}'")
     for values in reader:
