@@ -65,6 +65,13 @@ def check_size(questions: Sequence[object]) -> None:
         raise FoilError(f"a foil of {len(questions)} questions; at most {MAX_QUESTIONS} are answered together")
 
 
+def require_feasible(system: Solution) -> None:
+    """An infeasible S leaves no plan to contrast a foil with: a CemrsError saying why."""
+    if not system.feasible:
+        why = "; ".join(describe_cause(r) for r in system.causes) or "the planner named no cause"
+        raise CemrsError(f"the system's solution is infeasible ({why}), so there is no plan to contrast a foil with")
+
+
 def explain(
     domain: Domain,
     system: Solution,
@@ -75,9 +82,7 @@ def explain(
 ) -> Explanation:
     """Answer the foil; ``stats.explain_seconds`` covers the foil alone, not S."""
     check_size(questions)
-    if not system.feasible:
-        why = "; ".join(describe_cause(r) for r in system.causes) or "the planner named no cause"
-        raise CemrsError(f"the system's solution is infeasible ({why}), so there is no plan to contrast a foil with")
+    require_feasible(system)
     start = time.perf_counter()
     with guard("explainer", explainer_name):
         result = explainer.explain(domain, system, questions, context)

@@ -63,10 +63,11 @@ def read_bytes(path: str | Path, what: str, limit: int = MAX_FILE_BYTES) -> byte
         raise ScenarioError(f"{shown(path)}: {what} not found (no such file)") from None
     except OSError as exc:
         raise ScenarioError(f"{shown(path)}: cannot read the {what}: {exc.strerror or exc}") from None
+    mode = os.fstat(fd).st_mode  # before fdopen, which refuses a directory with its own error
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        raise ScenarioError(f"{shown(path)}: is {_kind(mode)}; the {what} must be a regular file")
     with os.fdopen(fd, "rb") as f:
-        mode = os.fstat(fd).st_mode
-        if not stat.S_ISREG(mode):
-            raise ScenarioError(f"{shown(path)}: is {_kind(mode)}; the {what} must be a regular file")
         try:
             data = f.read(limit + 1)
         except OSError as exc:

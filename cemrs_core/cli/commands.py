@@ -1,4 +1,5 @@
-"""The core's own commands: ``plan``, ``explain``, ``diagnose``, ``plugins`` and ``scenarios``.
+"""The core's own commands: ``plan``, ``explain``, ``diagnose``, ``plugins`` and ``scenarios``
+(``explain --foils``, many foils in one run, is in ``cemrs_core.cli.batch``).
 
 They are registered exactly as a plugin's commands are: this module is a plugin whose
 ``cemrs_subcommands`` hook returns them, and ``cemrs_core.cli.main`` registers it with a
@@ -61,16 +62,27 @@ def plan_renderer(plugins: Plugins, s: Settings) -> Renderer:
 
 @click.command("explain")
 @click.argument("scenario")
-@click.option("--foil", "foils", multiple=True, required=True, metavar="FOIL",
+@click.option("--foil", "foils", multiple=True, metavar="FOIL",
               help="A foil question, e.g. 'firetruck1 -> D1' or 'why is firetruck1 not assigned to D1' (repeatable).")
+@click.option("--foils", "foils_file", metavar="FILE",
+              help="Many foils, one per line ('-': stdin), each answered against one S: JSON Lines on stdout.")
 @pass_command_context
-def explain_cmd(cc: CommandContext, scenario: str, foils: tuple[str, ...]) -> None:
-    """Explain the system solution of SCENARIO against a foil."""
+def explain_cmd(cc: CommandContext, scenario: str, foils: tuple[str, ...], foils_file: str | None) -> None:
+    """Explain the system solution of SCENARIO against a foil (--foil), or many (--foils)."""
     from cemrs_core.app.output import dumps, explain_json, question_lines
     from cemrs_core.app.pipeline import check_size
     from cemrs_core.app.sources import open_scenario
     from cemrs_core.model.questions import parse_question
 
+    if foils_file is not None:
+        if foils:
+            raise click.UsageError("give --foil or --foils, not both")
+        from cemrs_core.cli.batch import explain_batch
+
+        explain_batch(cc, scenario, foils_file)
+        return
+    if not foils:
+        raise click.UsageError("give the foil: --foil FOIL (repeatable), or --foils FILE of one foil per line")
     s, plugins = cc.settings, cc.plugins
     domain = open_scenario(scenario, plugins)
     questions = [parse_question(text, domain) for text in foils]  # before planning: fail fast

@@ -73,3 +73,19 @@ def infeasible(domain: Domain, system: Solution) -> WhyNot | Why | Instead | Ord
     if len(team) == 1:
         return Why(robot=team[0], task=task)
     raise AssertionError(f"{domain.name}: no precedence and no single-robot task: no infeasible foil to ask")
+
+
+def every_kind(domain: Domain, system: Solution) -> list[WhyNot | Why | Instead | Order]:
+    """One question of each kind S leaves room for (why-not, why, instead, order), in that order.
+
+    A kind S cannot be asked (every robot on every task leaves no why-not) is left out."""
+    out: list[WhyNot | Why | Instead | Order] = []
+    for pick in (why_not, why, instead):
+        try:
+            out.append(pick(domain, system))
+        except AssertionError:
+            continue
+    pair = unrelated_pair(domain, system)
+    if pair is not None:
+        out.append(Order(first=pair[0], second=pair[1]))
+    return out

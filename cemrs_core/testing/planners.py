@@ -10,6 +10,7 @@ pipeline's checked wrapper), so a broken contract fails with the planner's own o
 
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -20,12 +21,19 @@ from cemrs_core.model import rules
 from cemrs_core.model.causes import EmptyCoalition, PrecedenceViolation, TraitDeficit, describe_cause
 from cemrs_core.model.check import check_solution
 from cemrs_core.model.domain import Domain
-from cemrs_core.model.solution import Allocation, Solution
+from cemrs_core.model.questions import Question, apply_foil, short_form
+from cemrs_core.model.solution import Allocation, Solution, task_order
 from cemrs_core.plugin.protocols import Planner
 from cemrs_core.scenarios.loader import load_scenario
 
 SCENARIOS = tuple(f"sar-{i}" for i in range(1, 7))
 PlannerFactory = Callable[[int], Planner]
+Complete = Callable[[Domain, Allocation, Sequence[tuple[str, str]]], Any]
+# How much shorter than S a completion of S's own plan may come out before the suite calls it
+# a disagreement: 1 ms, or one part in a million of S's makespan when that is larger. Sums of
+# path lengths computed in another order differ by far less; a better schedule by far more.
+SHORTER_ABS_S = 1e-3
+SHORTER_REL = 1e-6
 
 
 def _factory(planner: str | PlannerFactory) -> tuple[str, PlannerFactory]:
@@ -47,6 +55,59 @@ def _fail(problems: list[str]) -> None:
 
 def _kinds(solution: Solution) -> str:
     return ", ".join(describe_cause(c) for c in solution.causes) or "no cause"
+
+
+def robot_orders(solution: Solution) -> list[tuple[str, str]]:
+    """S's own orders as ``complete`` takes them: (a, b) for each task b that follows task a
+    on some robot's route in S, in robot order, each pair once. With them the timing
+    semantics fix every time, so a planner that keeps them completes A_S back into S."""
+    pairs = (pair for plan in solution.robots.values() for pair in itertools.pairwise(plan.route))
+    return list(dict.fromkeys(pairs))
+
+
+def _minutes(a: float, b: float) -> tuple[str, str]:
+    """Both makespans in minutes, with as many decimals as it takes to tell them apart."""
+    digits = next((d for d in range(2, 7) if f"{a / 60:.{d}f}" != f"{b / 60:.{d}f}"), 6)
+    return f"{a / 60:.{digits}f} min", f"{b / 60:.{digits}f} min"
+
+
+def self_consistency(label: str, domain: Domain, system: Solution, complete: Complete) -> list[str]:
+    """Complete S's own allocation, alone and with S's robot orders: neither may be shorter
+    than S (beyond ``SHORTER_ABS_S`` or ``SHORTER_REL``), or the explainers would tell an
+    operator that their foil beats the system's plan when only ``complete`` schedules better.
+    Messages start with ``label`` (a scenario's name) when it is given."""
+    if not system.feasible or system.makespan is None:
+        return []
+    out: list[str] = []
+    for what, orders in (("allocation", []), ("allocation and robot orders", robot_orders(system))):
+        again = complete(domain, system.alloc(domain), orders)
+        asked = f"{label}: completing S's own {what}" if label else f"completing S's own {what}"
+        if not isinstance(again, Solution) or not again.feasible or again.makespan is None:
+            kinds = _kinds(again) if isinstance(again, Solution) else f"returned {type(again).__name__}"
+            out.append(f"{asked} is infeasible ({kinds}) although S is feasible")
+        elif again.makespan < system.makespan - max(SHORTER_ABS_S, SHORTER_REL * system.makespan):
+            theirs, ours = _minutes(again.makespan, system.makespan)
+            limit = " (S's search stopped at its time limit)" if system.stats.get("time_limit_reached") else ""
+            out.append(f"{asked} gives {theirs}, shorter than S's {ours}: plan() and complete() disagree{limit}")
+    return out
+
+
+def honours_question(label: str, domain: Domain, system: Solution, question: Question,
+                     complete: Complete) -> list[str]:
+    """Ask one question of S as the explainers do (``apply_foil``, then ``complete``): S' must
+    keep the foil's allocation A' and every order it asks (or be infeasible, with causes)."""
+    application = apply_foil(domain, system.alloc(domain), [question], task_order(system))
+    got = complete(domain, application.allocation, list(application.orders))
+    what = f"{label} complete('{short_form(question)}')".strip()
+    out = _problems(what, domain, got, application.orders)
+    if not isinstance(got, Solution) or out:
+        return out  # an allocation naming unknown robots or tasks is among the problems already
+    try:
+        given, asked = got.alloc(domain), application.allocation
+    except KeyError as e:
+        return [f"{what}: its allocation names {e}"]
+    return [f"{what}: {t} has [{', '.join(given.coalition(t))}], the foil's A' [{', '.join(team)}]"
+            for t, team in asked.items() if given.coalition(t) != team]
 
 
 def planner_contract(planner: str | PlannerFactory, *, seed: int = 0,
@@ -107,6 +168,21 @@ def planner_contract(planner: str | PlannerFactory, *, seed: int = 0,
                     problems.append(f"{scenario} complete(S's allocation): infeasible ({_kinds(again)})")
                 elif isinstance(again, Solution) and again.alloc(domain) != s.alloc(domain):
                     problems.append(f"{scenario} complete(S's allocation): changed it to {again.allocation}")
+            _fail(problems)
+
+        def test_completing_its_own_plan_is_never_shorter_than_it(self) -> None:
+            problems: list[str] = []
+            for scenario in scenarios:
+                domain, s = feasible(scenario)
+                problems += self_consistency(scenario, domain, s, complete)
+            _fail(problems)
+
+        def test_honours_every_kind_of_question(self) -> None:
+            problems: list[str] = []
+            for scenario in scenarios:
+                domain, s = feasible(scenario)
+                for question in picks.every_kind(domain, s):
+                    problems += honours_question(scenario, domain, s, question, complete)
             _fail(problems)
 
         def test_honours_a_valid_asked_order(self) -> None:

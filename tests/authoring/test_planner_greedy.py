@@ -103,7 +103,7 @@ def test_the_installed_example_passes_its_own_contract_suite(greedy: tuple[Path,
     result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests"],
                             capture_output=True, text=True, timeout=600, cwd=source, env={**os.environ, **env})
     assert result.returncode == 0, result.stdout + result.stderr
-    assert "9 passed" in result.stdout
+    assert "11 passed" in result.stdout
 
 
 def test_the_example_is_small_and_imports_only_the_front_door() -> None:
