@@ -7,6 +7,10 @@ that has no ``index.md`` or ``README.md`` of its own: the package's description 
 ``pyproject.toml``), then each of its source files in a code block; and
 ``on_page_markdown`` points a link to such a folder at its page. Every other link is left
 to MkDocs, so ``mkdocs build --strict`` still fails on every link that does not resolve.
+
+``on_page_markdown`` also puts the template-pack guide's tables of template values in
+place of the line ``VALUES``, generated from the explainer's typed views
+(``cemrs_explain.values_doc``): a value without a description fails the build.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ LANGUAGES = {".py": "python", ".toml": "toml", ".j2": "jinja", ".yaml": "yaml", 
 SKIP = ("build", "dist", "__pycache__")  # what building or testing a package leaves behind
 LINK = re.compile(r"\]\((?P<target>[^()\s#:]+?)/?(?P<anchor>#[^()\s]*)?\)")  # ](folder) or ](folder/)
 _folder_pages: dict[str, str] = {}  # example folder (docs-relative) -> the file of its page
+VALUES = "<!-- cemrs: the template values' tables, generated from cemrs_explain (mkdocs_hooks.py) -->"
 
 
 def on_files(files: Files, config: Any) -> Files:
@@ -42,8 +47,13 @@ def on_files(files: Files, config: Any) -> Files:
 
 
 def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str:
-    """``[text](examples/NAME)`` becomes ``[text](examples/NAME/index.md)`` (or its README.md)."""
+    """``[text](examples/NAME)`` becomes ``[text](examples/NAME/index.md)`` (or its README.md);
+    the line ``VALUES`` becomes the tables of template values."""
     here = posixpath.dirname(page.file.src_uri)
+    if VALUES in markdown:
+        from cemrs_explain.values_doc import values_markdown  # raises, naming a value left undescribed
+
+        markdown = markdown.replace(VALUES, values_markdown())
 
     def to_page(match: re.Match[str]) -> str:
         target = match.group("target")

@@ -71,6 +71,7 @@ def parse_entry(path: str, domain: Domain) -> Entry:
 
 
 def value_of(domain: Domain, entry: Entry) -> float:
+    """The entry's value in ``domain`` (a trait a type or task leaves out is 0)."""
     if entry.kind == "speed":
         return float(domain.robot_types[entry.owner].speed)
     if entry.kind == "trait":

@@ -31,7 +31,10 @@ class Repair:
     """Set one entry of D (``robot_types.ambulance.speed``) to ``value``."""
 
     entry: str
+    """The entry's path, as ``parse_entry`` reads it; a path naming no entry of D is an error."""
     value: float
+    """The new value (a speed in m/s, a trait amount, a requirement); one D's rules refuse is
+    not made, and the trial logs it as refused."""
 
 
 @dataclass(frozen=True)
@@ -40,21 +43,31 @@ class Consult:
     instead of asking the explainer; it costs a foil, as a question does."""
 
     questions: tuple[Question, ...] = ()
+    """The foil to diagnose (empty: why S is infeasible). The answer is an ``Answer`` whose
+    ``explainer`` is ``diagnose`` and whose ``revealed`` entries are the values it names."""
 
 
 @dataclass(frozen=True)
 class Sight:
     """The problem as an operator sees it: names and structure, and S."""
 
-    robots: dict[str, str]  # robot -> its type
+    robots: dict[str, str]
+    """Each robot's name and its type's, in domain order."""
     tasks: tuple[str, ...]
+    """The task names, in domain order."""
     traits: tuple[str, ...]
+    """The trait names, the order of every vector."""
     precedence: tuple[tuple[str, str], ...]
+    """The task network: (first, second) pairs, first finishing before second starts."""
     system: Solution
-    revealed: tuple[Revealed, ...] = ()  # what the causes of an infeasible S show
+    """S, the system's plan for D: allocation, schedule, routes, and causes when infeasible."""
+    revealed: tuple[Revealed, ...] = ()
+    """The entries of D the causes of an infeasible S show (``cemrs plan`` prints them), each
+    with the value D holds."""
 
     @classmethod
     def of(cls, domain: Domain, system: Solution) -> Sight:
+        """What an operator sees of D and its plan S (the trial makes one after every replan)."""
         return cls(
             robots={r.name: r.type for r in domain.robots},
             tasks=tuple(t.name for t in domain.tasks),
@@ -70,15 +83,26 @@ class Answer:
     """One explanation as an operator reads it."""
 
     explainer: str
+    """Who answered: the explainer's name, ``diagnose`` for a ``Consult``, or ``plan`` when S is
+    infeasible (nothing to contrast: the answer is S's causes)."""
     questions: tuple[Question, ...]
+    """The foil answered."""
     text: str
+    """The answer as the operator reads it (empty for ``plan``)."""
     feasible: bool
+    """Whether S' exists (for a diagnosis: whether it found a change)."""
     foil_solution: Solution | None
+    """S', or None when infeasible."""
     causes: tuple[CauseType, ...]
+    """Why S' (or S, for ``plan``) cannot exist."""
     revealed: tuple[Revealed, ...] = field(default=())
-    critical: int = 0  # how many critical factors the answer rests on
+    """The entries of D the text shows, each with the value D holds: the only values of D an
+    operator learns."""
+    critical: int = 0
+    """How many critical factors the answer rests on."""
 
     @classmethod
     def of(cls, e: Explanation) -> Answer:
+        """An explanation as the operator reads it."""
         return cls(e.explainer, tuple(e.foil), e.text, e.feasible, e.foil_solution, tuple(e.causes),
                    tuple(e.revealed), len(e.critical))

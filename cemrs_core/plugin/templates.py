@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import MutableMapping
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -116,8 +117,9 @@ class JinjaRenderer:
             except (ValueError, ModuleNotFoundError) as exc:
                 where = f"{source.package}/{source.directory}"
                 raise PluginError(f"template pack '{source.name}': cannot open {where}: {exc}") from None
+        self._loader = _NamingLoader(loaders)
         self._env = jinja2.Environment(
-            loader=jinja2.ChoiceLoader(loaders),
+            loader=self._loader,
             undefined=jinja2.StrictUndefined,
             trim_blocks=True,
             lstrip_blocks=True,
@@ -150,15 +152,27 @@ class JinjaRenderer:
             via = f" (included from '{template}')" if missing != template else ""
             raise PluginError(f"template pack '{self.name}' has no template '{missing}'{via}") from None
         except jinja2.TemplateSyntaxError as exc:
-            where = self._named(_stem(exc.name) or template)
-            raise PluginError(
-                f"template pack '{self.name}', template {where} line {exc.lineno}: {exc.message}") from None
+            where = self._where(exc, _stem(exc.name) or template, exc.lineno)
+            raise PluginError(f"template pack '{self.name}', template {where}: {exc.message}") from None
         except jinja2.TemplateError as exc:
-            where = self._named(_failing_template(exc.__traceback__) or template)
-            raise PluginError(f"template pack '{self.name}', template {where}: {exc}") from None
+            raise PluginError(f"template pack '{self.name}', template {self._where(exc, template)}: {exc}") from None
         except Exception as exc:  # a filter or value misused inside a template: still the pack's fault
-            where = self._named(_failing_template(exc.__traceback__) or template)
-            raise PluginError(f"template pack '{self.name}', template {where}: {type(exc).__name__}: {exc}") from None
+            raise PluginError(f"template pack '{self.name}', template {self._where(exc, template)}: "
+                              f"{type(exc).__name__}: {exc}") from None
+
+    def _where(self, exc: BaseException, template: str, line: int | None = None) -> str:
+        """The template a render failed in and its line (when the error names none, the
+        innermost template frame's), then the line that included, imported or called
+        into it: a macro file's error is the macro file's, and the call is where to look next."""
+        frames = self._frames(exc)
+        if line is None and frames:
+            template, line = frames[-1]
+        where = self._named(template) + (f" line {line}" if line is not None else "")
+        caller = next((f for f in reversed(frames) if f[0] != template), None)
+        return f"{where}, from '{caller[0]}' line {caller[1]}" if caller is not None else where
+
+    def _frames(self, exc: BaseException) -> list[tuple[str, int]]:
+        return [(self._loader.name_of(f), n) for f, n in _template_frames(exc.__traceback__)]
 
     def _named(self, template: str) -> str:
         """'NAME', or 'NAME' (DIR/NAME.j2 from --template-dir) when the override folder holds it."""
@@ -170,12 +184,32 @@ def _stem(name: str | None) -> str | None:
     return name.removesuffix(".j2") if name else None
 
 
-def _failing_template(tb: TracebackType | None) -> str | None:
-    """The innermost template in a rendering traceback (jinja2 maps its frames to .j2 files)."""
-    name = None
+class _NamingLoader(jinja2.ChoiceLoader):
+    """The pack's loaders, remembering each loaded file's template name: a traceback names
+    files, and an error names templates (``paper/cemrs_lead``, not a path)."""
+
+    def __init__(self, loaders: list[jinja2.BaseLoader]) -> None:
+        super().__init__(loaders)
+        self._names: dict[str, str] = {}
+
+    def load(self, environment: jinja2.Environment, name: str,
+             globals: MutableMapping[str, Any] | None = None) -> jinja2.Template:
+        template = super().load(environment, name, globals)
+        if template.filename is not None:
+            self._names[template.filename] = name
+        return template
+
+    def name_of(self, filename: str) -> str:
+        return _stem(self._names.get(filename)) or Path(filename).stem
+
+
+def _template_frames(tb: TracebackType | None) -> list[tuple[str, int]]:
+    """(file, line) of each template frame in a rendering traceback, outermost first
+    (jinja2 rewrites its frames to point at the .j2 files' lines)."""
+    frames = []
     while tb is not None:
         filename = tb.tb_frame.f_code.co_filename
         if filename.endswith(".j2"):
-            name = Path(filename).stem
+            frames.append((filename, tb.tb_lineno))
         tb = tb.tb_next
-    return name
+    return frames

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import fields
-from pathlib import Path
 
 import pytest
 
@@ -11,10 +10,10 @@ from cemrs_core.model.explanation import Factor
 from cemrs_core.plugin import TraitDeficit
 from cemrs_core.scenarios.loader import load_scenario
 from cemrs_explain.values import NearestValues, Slowest, TemplateValues, TraitDeficitView, TypeGroup
+from cemrs_explain.values_doc import values_markdown
 from cemrs_explain.views import capability_view, infeasibility_views, slowest, type_groups
 
 DOMAIN = load_scenario("sar-1")
-GUIDE = Path(__file__).parents[2] / "docs" / "template-packs.md"
 
 
 def test_a_type_appears_once_with_its_vector_and_all_its_robots() -> None:
@@ -59,5 +58,7 @@ def test_deficits_of_one_task_are_grouped_with_the_coalition_types() -> None:
 
 @pytest.mark.parametrize("view", [TemplateValues, NearestValues])
 def test_the_pack_guide_names_every_value_a_template_receives(view: type) -> None:
-    guide = GUIDE.read_text(encoding="utf-8")
-    assert [f.name for f in fields(view) if f"`{f.name}`" not in guide] == []
+    # the guide's values tables are generated from values_doc at build time: every field is in them
+    tables = values_markdown()
+    assert f"**`{view.__name__}`**" in tables
+    assert [f.name for f in fields(view) if f"`{f.name}`" not in tables] == []

@@ -1,12 +1,13 @@
 """cemrs new-plugin: each kind's skeleton installs, is discovered, passes its own tests and runs.
 
-The three skeletons are generated, pip-installed (each into a folder of its own, as a
+The skeletons are generated, pip-installed (each into a folder of its own, as a
 user who wrote just that plugin would have it) and their own test suites run once per
 module, two at a time: the machine has two cores and each step is a fresh process.
 """
 
 from __future__ import annotations
 
+import csv
 import json
 import os
 import re
@@ -19,8 +20,10 @@ from pathlib import Path
 import pytest
 from conftest import ROOT, run_cli
 
-NAMES = {"planner": "nearest_first", "explainer": "terse", "templates": "fr"}
-PROVIDES = {"planner": "planner", "explainer": "explainer", "templates": "template pack"}
+NAMES = {"planner": "nearest_first", "explainer": "terse", "templates": "fr", "operator": "curious",
+         "comparator": "travel", "filter": "minute"}
+PROVIDES = {"planner": "planner", "explainer": "explainer", "templates": "template pack", "operator": "operator",
+            "comparator": "comparator", "filter": "filter"}
 EN = ROOT / "plugins" / "templates_en" / "cemrs_templates_en" / "templates"
 FOIL = "dumptruck1 -> D1"
 
@@ -212,8 +215,78 @@ def test_the_generated_pack_starts_as_the_english_pack_and_words_any_explainer(m
     assert paper.stdout.splitlines()[1].startswith("Task and Robot Capabilities Comparison (vectors: ")
 
 
+def test_the_generated_operator_plays_a_study_and_repairs_what_it_is_shown(made: dict[str, Made],
+                                                                            tmp_path: Path) -> None:
+    operator = made["operator"]
+    wrong = tmp_path / "wrong.yaml"
+    corrupt = run_cli("corrupt", "sar-2", "--robot-errors", "2", "--task-errors", "1", "--seed", "3", "-o", str(wrong))
+    assert corrupt.returncode == 0, corrupt.stderr
+    out = tmp_path / "out"
+    study = run_cli("study", str(wrong), "--operator", operator.name, "--operator", f"{operator.name}:patience=0",
+                    "--seeds", "2", "--in-process", "-o", str(out), env=operator.env)
+    assert study.returncode == 0, study.stderr
+    with (out / "runs.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert [(r["operator"], r["seed"]) for r in rows] == [
+        (operator.name, "0"), (operator.name, "1"), (f"{operator.name}:patience=0", "0"),
+        (f"{operator.name}:patience=0", "1")]
+    assert all(r["error"] == "" for r in rows), [r["error"] for r in rows]
+    asking, silent = rows[:2], rows[2:]
+    assert all(int(r["foils"]) >= 1 and int(r["repairs"]) >= 1 for r in asking), asking
+    assert all(int(r["extraneous"]) == 0 for r in asking)  # it repairs only values that are wrong
+    assert all(r["foils"] == "0" and r["repairs"] == "0" for r in silent)  # patience 0: it only judges S
+
+
+def test_the_generated_comparator_adds_its_distance_to_the_answer(made: dict[str, Made]) -> None:
+    comparator = made["comparator"]
+    args = ("--comparator", comparator.name, "explain", "sar-1", "--foil", FOIL)
+    text, document = _cli((args, comparator.env), ((*args, "--format", "json", "--no-timings"), comparator.env))
+    assert text.returncode == 0 and document.returncode == 0, text.stderr + document.stderr
+    distance = [f for f in json.loads(document.stdout)["factors"] if f["kind"] == "distance"]
+    assert [f["subject"] for f in distance] == ["dumptruck1", "firetruck1", "firetruck2", "ambulance1"]
+    assert all(f["label"] == "distance travelled" and f["unit"] == "m" for f in distance)
+    truck = distance[0]
+    assert truck["critical"] and truck["foil"] > truck["system"] > 0
+    assert f"  distance travelled of dumptruck1: {truck['system']} -> {truck['foil']} m (" in text.stdout
+
+
+def test_the_generated_filter_leaves_out_a_time_that_moves_less_than_a_minute(made: dict[str, Made]) -> None:
+    minute = made["filter"]
+    args = ("explain", "sar-2", "--foil", "dumptruck1 -> D1", "--format", "json", "--no-timings")
+    ours, threshold = _cli((("--filter", minute.name, *args), minute.env), (args, minute.env))
+    assert ours.returncode == 0 and threshold.returncode == 0, ours.stderr + threshold.stderr
+
+    def critical(result: subprocess.CompletedProcess[str]) -> dict[tuple[str, str | None], float | None]:
+        return {(f["kind"], f["subject"]): None if f["change"] is None else f["foil"] - f["system"]
+                for f in json.loads(result.stdout)["factors"] if f["critical"]}
+
+    mine, paper = critical(ours), critical(threshold)
+    assert set(mine) < set(paper)
+    left_out = {k: v for k, v in paper.items() if k not in mine}
+    assert ("task_time", "D1") in left_out and all(v is not None and abs(v) < 60 for v in left_out.values())
+
+
+def test_new_plugin_help_lists_its_own_options_only() -> None:
+    result = run_cli("new-plugin", "--help")
+    assert result.returncode == 0, result.stderr
+    options = re.findall(r"^  (-[\w-]+(?:, -[\w-]+)?)", result.stdout.split("Options:")[1], flags=re.M)
+    assert options == ["--force", "--debug", "-h, --help"], result.stdout
+    assert result.stdout.startswith("Usage: cemrs new-plugin [OPTIONS] KIND NAME [DIR]\n")
+    assert "KIND is planner, explainer, templates (a template pack), operator" in result.stdout
+
+
+def test_a_global_option_new_plugin_does_not_take_is_refused(tmp_path: Path) -> None:
+    for args in (("--planner", "itags", "new-plugin", "planner", "mine"), ("new-plugin", "planner", "mine", "-Z", "0")):
+        result = run_cli(*args, cwd=tmp_path)
+        assert result.returncode == 2
+        flag = "--planner" if "--planner" in args else "--threshold"
+        assert result.stderr == f"cemrs: error: new-plugin takes no {flag}: its options are --force and --debug\n"
+        assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize(("args", "message"), [
-    (("robot", "x"), "cemrs: error: unknown plugin kind 'robot'; kinds: planner, explainer, templates"),
+    (("robot", "x"), "cemrs: error: unknown plugin kind 'robot'; kinds: planner, explainer, templates, operator, "
+                     "comparator, filter"),
     (("planner", "Bad-Name"), "cemrs: error: plugin name 'Bad-Name' is not allowed: use lower-case letters, "
                               "digits and _, starting with a letter"),
     (("explainer", "core"), "cemrs: error: plugin name 'core' is taken: package cemrs_core is already installed"),

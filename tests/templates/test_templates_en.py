@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import json
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 
 FOIL = "dumptruck1 -> D1"
+EN = ROOT / "plugins" / "templates_en" / "cemrs_templates_en" / "templates"
 
 
 def explain(*args: str, env: dict[str, str] | None = None):
@@ -90,6 +91,56 @@ def test_an_error_in_an_included_part_names_that_part(tmp_path) -> None:
     assert f"template pack 'en', template 'cemrs_schedule' ({here} from --template-dir)" in line
 
 
+def _pack_with_typo(plugin_site, macros: str, old: str, new: str) -> tuple[dict[str, str], int]:
+    """The pack ``typo``: the English pack with ``old`` changed to ``new`` in its macro file
+    ``macros`` (once); the environment that installs it, and the line of the change."""
+    modules = {"cemrs_typo/__init__.py": "", "cemrs_typo/plugin.py": """
+        from cemrs_core.plugin import TemplatePackSpec, hookimpl
+
+        @hookimpl
+        def cemrs_template_packs():
+            return [TemplatePackSpec(name="typo", description="en, misspelt", package="cemrs_typo")]
+    """}
+    for path in EN.rglob("*.j2"):
+        modules[f"cemrs_typo/templates/{path.relative_to(EN).as_posix()}"] = path.read_text()
+    text = modules[f"cemrs_typo/templates/{macros}.j2"]
+    assert text.count(old) == 1, old
+    modules[f"cemrs_typo/templates/{macros}.j2"] = text.replace(old, new)
+    line = text[:text.index(old)].count("\n") + 1
+    # install_dist dedents each file: the templates are dedented already (they start at column 0)
+    return plugin_site("cemrs-typo", modules, {"typo": "cemrs_typo.plugin"}), line
+
+
+def test_a_typo_in_a_packs_macro_file_names_that_file_its_line_and_the_caller(plugin_site) -> None:
+    env, line = _pack_with_typo(plugin_site, "cemrs_macros", "{{ n.name }} needs", "{{ n.nmae }} needs")
+    message = error_line(explain("--templates", "typo", env=env))
+    assert message.startswith(f"cemrs: error: template pack 'typo', template 'cemrs_macros' line {line}, "
+                              "from 'cemrs_capabilities' line "), message
+    assert message.endswith("'cemrs_explain.teams.Needs object' has no attribute 'nmae'")
+    capabilities = (EN / "cemrs_capabilities.j2").read_text().splitlines()
+    called = int(message.split("from 'cemrs_capabilities' line ")[1].split(":")[0])
+    assert "m.teams(" in capabilities[called - 1], capabilities[called - 1]  # the call into the macro file
+
+
+def test_a_syntax_error_in_a_macro_file_names_it_and_the_template_importing_it(plugin_site) -> None:
+    env, line = _pack_with_typo(plugin_site, "cemrs_macros", "{% macro km(metres) -%}",
+                                "{% macro km(metres) -%}{% if %}")
+    message = error_line(explain("--templates", "typo", env=env))
+    lead = (EN / "cemrs_lead.j2").read_text().splitlines()
+    imports = next(n for n, text in enumerate(lead, 1) if 'import "cemrs_macros.j2"' in text)
+    assert message == (f"cemrs: error: template pack 'typo', template 'cemrs_macros' line {line}, "
+                       f"from 'cemrs_lead' line {imports}: Expected an expression, got 'end of statement block'")
+
+
+def test_a_typo_in_the_paper_wordings_macro_file_names_its_folder_too(plugin_site) -> None:
+    env, line = _pack_with_typo(plugin_site, "paper/cemrs_macros", "{% macro groups(gs) -%}",
+                                "{% macro groups(gs) -%}{{ gs.no_such_field }}")
+    message = error_line(run_cli("--templates", "typo", "--explainer-opt", "style=paper", "explain", "sar-1",
+                                 "--foil", FOIL, env=env))
+    assert f"template pack 'typo', template 'paper/cemrs_macros' line {line}, from 'paper/" in message, message
+    assert message.endswith("has no attribute 'no_such_field'"), message
+
+
 def test_a_missing_included_part_is_named(tmp_path) -> None:
     (tmp_path / "cemrs_explanation.j2").write_text('{% include "cemrs_no_such_part.j2" %}\n')
     line = error_line(explain("--template-dir", str(tmp_path)))
@@ -106,7 +157,8 @@ def test_any_exception_inside_a_template_names_pack_and_template(tmp_path) -> No
     (tmp_path / "cemrs_schedule.j2").write_text("{{ makespan|minutes }}\n")
     line = error_line(explain("--template-dir", str(tmp_path)))
     here = tmp_path / "cemrs_schedule.j2"
-    assert f"template pack 'en', template 'cemrs_schedule' ({here} from --template-dir): TypeError" in line
+    assert f"template pack 'en', template 'cemrs_schedule' ({here} from --template-dir) line 1, " \
+           "from 'cemrs_explanation' line " in line and ": TypeError: " in line
     assert "explainer 'cemrs' failed" not in line
 
 

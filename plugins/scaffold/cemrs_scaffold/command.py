@@ -8,8 +8,10 @@ from typing import Any
 
 import click
 
+from cemrs_core.app import CommandContext, pass_command_context
 from cemrs_core.plugin import CemrsError
 from cemrs_scaffold.generate import KINDS, check_directory, check_name, write
+from cemrs_scaffold.plugin import LISTED
 
 
 class _Kind(click.Choice):
@@ -23,17 +25,23 @@ class _Kind(click.Choice):
 
 
 @click.command("new-plugin")
-@click.argument("kind", type=_Kind(KINDS))
+@click.argument("kind", type=_Kind(KINDS), metavar="KIND")
 @click.argument("name")
 @click.argument("directory", metavar="[DIR]", required=False, type=click.Path(path_type=Path))
 @click.option("--force", is_flag=True, help="Write into DIR even if it is not empty (replacing the skeleton's files).")
-def new_plugin_cmd(kind: str, name: str, directory: Path | None, force: bool) -> None:
+@pass_command_context
+def new_plugin_cmd(cc: CommandContext, kind: str, name: str, directory: Path | None, force: bool) -> None:
     """Write a skeleton KIND plugin called NAME into DIR (default ./cemrs-NAME).
 
-    KIND is planner, explainer or templates. NAME names the plugin, its entry point and
-    its package cemrs_NAME: lower-case letters, digits and _, starting with a letter.
+    KIND is planner, explainer, templates (a template pack), operator (a simulated
+    operator for cemrs study), comparator or filter (a critical-factor filter). NAME
+    names the plugin, its entry point and its package cemrs_NAME: lower-case letters,
+    digits and _, starting with a letter.
     The skeleton installs with pip, and its tests run cemrs's contract suite.
     """
+    unused = [cc.flag(n) for n in cc.given if n not in LISTED]
+    if unused:
+        raise CemrsError(f"new-plugin takes no {unused[0]}: its options are --force and --debug")
     directory = directory if directory is not None else Path(f"cemrs-{name}")
     check_name(name, directory)
     check_directory(directory, force)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from cemrs_core.plugin import CemrsError, TemplatePackSpec
 
-KINDS = ("planner", "explainer", "templates")
+KINDS = ("planner", "explainer", "templates", "operator", "comparator", "filter")
 NAME_RE = re.compile(r"^[a-z][a-z0-9_]{0,39}$")
 NAME_RULE = "lower-case letters, digits and _, starting with a letter, at most 40 characters (e.g. 'greedy')"
 SOURCE_PACK = "en"  # a new template pack starts as a copy of the English one
