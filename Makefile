@@ -8,7 +8,7 @@ SCENARIO ?= sar-1
 .PHONY: demo test fuzz lint bench docs clean
 
 # The core and each built-in plugin are distributions of their own, installed editable.
-DISTS := cemrs_core plugins/itags plugins/explain plugins/cmaoe plugins/templates_en plugins/scaffold plugins/operators plugins/study plugins/console plugins/exact
+DISTS := cemrs_core plugins/itags plugins/explain plugins/cmaoe plugins/templates_en plugins/scaffold plugins/operators plugins/study plugins/console plugins/exact plugins/bench
 PYPROJECTS := pyproject.toml $(addsuffix /pyproject.toml,$(DISTS))
 
 $(STAMP): $(PYPROJECTS)
@@ -41,7 +41,7 @@ fuzz: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/mypy cemrs_core plugins/itags/cemrs_itags plugins/explain/cemrs_explain plugins/cmaoe/cemrs_cmaoe plugins/templates_en/cemrs_templates_en plugins/scaffold/cemrs_scaffold plugins/operators/cemrs_operators plugins/study/cemrs_study plugins/console/cemrs_console plugins/exact/cemrs_exact
+	$(BIN)/mypy cemrs_core plugins/itags/cemrs_itags plugins/explain/cemrs_explain plugins/cmaoe/cemrs_cmaoe plugins/templates_en/cemrs_templates_en plugins/scaffold/cemrs_scaffold plugins/operators/cemrs_operators plugins/study/cemrs_study plugins/console/cemrs_console plugins/exact/cemrs_exact plugins/bench/cemrs_bench
 	$(BIN)/lint-imports
 
 bench: $(STAMP)

@@ -32,6 +32,8 @@ nav:
   - Studies:
       - study.md
       - operators.md
+      - generate.md
+      - bench.md
   - Reference:
       - reference/problem.md
       - reference/json.md

@@ -30,7 +30,13 @@ MARGIN = 250.0  # open ground along the map's edges
 
 
 def sar_problem(n_robots: int, n_tasks: int, seed: int) -> Domain:
-    """A search-and-rescue domain with ``n_robots`` robots and ``n_tasks`` tasks."""
+    """A search-and-rescue domain with ``n_robots`` robots (3 at least) and ``n_tasks`` tasks,
+    like the paper's.
+
+    A town of buildings 2.5 km wide and 125 m more per task, a dump and a hospital at two
+    corners. Dump trucks, fire trucks and ambulances (one of each at least) clear debris
+    (carried to the dump), set up camps, rescue humans (carried to the hospital, each after
+    a camp) and defuse bombs. The family ``sar`` of ``cemrs generate``."""
     if n_robots < 3:
         raise ValueError(f"a search-and-rescue team needs 3 robots at least (one per type), got {n_robots}")
     if n_tasks < 1:

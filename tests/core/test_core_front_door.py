@@ -22,7 +22,7 @@ import cemrs_core.plugin as plugin_door
 
 # the folder under plugins/ of each built-in plugin (its package is cemrs_<folder>)
 PROVIDERS = ["itags", "explain", "cmaoe", "templates_en", "operators", "exact"]
-APPLICATIONS = ["study", "console", "scaffold"]
+APPLICATIONS = ["study", "console", "scaffold", "bench"]
 DOORS = {"cemrs_core.plugin": plugin_door, "cemrs_core.app": app_door}
 
 

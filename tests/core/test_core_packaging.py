@@ -23,6 +23,7 @@ DISTS = {
     "cemrs_console": ROOT / "plugins" / "console",
     "cemrs_exact": ROOT / "plugins" / "exact",
     "cemrs_scaffold": ROOT / "plugins" / "scaffold",
+    "cemrs_bench": ROOT / "plugins" / "bench",
     "cemrs_templates_de": ROOT / "docs" / "examples" / "templates_de",
 }
 
@@ -76,7 +77,7 @@ def test_the_core_is_light_and_the_planner_brings_ompl_and_ortools(wheels: dict[
 def test_cemrs_gathers_the_core_and_every_builtin_plugin(wheels: dict[str, Path]) -> None:
     names = {r.split("=")[0].strip().lower() for r in _requires(wheels["cemrs"]) if "extra" not in r}
     assert {"cemrs-core", "cemrs-itags", "cemrs-explain", "cemrs-cmaoe", "cemrs-templates-en", "cemrs-scaffold",
-            "cemrs-operators", "cemrs-study", "cemrs-console", "cemrs-exact"} <= names
+            "cemrs-operators", "cemrs-study", "cemrs-console", "cemrs-exact", "cemrs-bench"} <= names
     with zipfile.ZipFile(wheels["cemrs_templates_en"]) as z:
         assert "cemrs_templates_en/templates/cemrs_explanation.j2" in z.namelist()
     with zipfile.ZipFile(wheels["cemrs_scaffold"]) as z:  # the skeletons ship with the command

@@ -61,6 +61,33 @@ def test_api_page_is_generated_from_the_docstrings(site: Path) -> None:
     assert "Every way" in text and "breaks the contract" in text  # check_solution's docstring
 
 
+def test_the_api_page_documents_what_an_operator_sees_and_returns(site: Path) -> None:
+    html = (site / "reference" / "api" / "index.html").read_text(encoding="utf-8")
+    for name in ("observe.Sight", "observe.Sight.revealed", "observe.Answer", "observe.Answer.revealed",
+                 "observe.Repair", "observe.Consult", "entries.parse_entry", "entries.value_of",
+                 "entries.with_value", "causes.SearchLimit", "truth.Truth"):
+        assert f'id="cemrs_core.model.{name}"' in html, f"cemrs_core.model.{name} is not on the API page"
+    assert 'id="cemrs_core.testing.operator_contract"' in html
+
+
+def test_no_table_renders_as_raw_pipes(site: Path) -> None:
+    """A table broken by a blank line, or a row with a stray pipe, shows as a paragraph of pipes."""
+    broken = []
+    for page in sorted(site.rglob("index.html")):
+        html = page.read_text(encoding="utf-8")
+        broken += [f"{page.relative_to(site).parent}: {p[:80]}" for p in re.findall(r"<p>\s*(\|[^<]*)", html)]
+    assert not broken, "tables that did not render:\n" + "\n".join(broken)
+
+
+def test_the_template_values_tables_are_on_the_built_guide(site: Path) -> None:
+    from cemrs_explain.values_doc import anchor, views
+
+    html = (site / "template-packs" / "index.html").read_text(encoding="utf-8")
+    missing = [v.__name__ for v in views() if f'id="{anchor(v)}"' not in html]
+    assert not missing, f"the guide has no table for {missing}"
+    assert "the template values' tables" not in html  # the marker was replaced
+
+
 def test_a_broken_link_fails_the_strict_build(tmp_path: Path) -> None:
     """The site's own link checks, on a one-page site: a missing page and a missing folder."""
     real = yaml.safe_load((ROOT / "mkdocs.yml").read_text(encoding="utf-8"))

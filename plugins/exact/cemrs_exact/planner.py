@@ -62,6 +62,10 @@ class ExactStats(PlanStats, total=False):
     lower_bound: float  # seconds: the lesser of CP-SAT's bound and the makespan
     gap: float  # 1 - lower_bound / makespan
     optimal: bool  # CP-SAT proved its model's optimum
+    # [seconds since the call began, makespan] of the hint and of each plan CP-SAT found, in
+    # order (CP-SAT's in its model's times, rounded down to resolution): a timing, so
+    # --no-timings leaves it out with the other *_seconds keys
+    incumbent_seconds: list[list[float]]
 
 
 class ExactPlanner:
@@ -92,6 +96,9 @@ class ExactPlanner:
                 hint = self._hint(domain, paths, stats, deadline - time.perf_counter())
         except PathsTimeout:
             return self._out_of_time(domain, stats, clock)
+        trace = [[round(time.perf_counter() - clock, 4), hint.makespan]] \
+            if hint is not None and hint.makespan is not None else []
+        stats["incumbent_seconds"] = trace  # CP-SAT's plans join the hint's as they come
         left = deadline - time.perf_counter()
         # the hint took it all, or too much to build the model in what is left (at 20x40 that
         # takes seconds): the hint is the plan, or there is none
@@ -104,7 +111,7 @@ class ExactPlanner:
         if hint is not None:
             add_hint(jm, *_indexed(domain, hint))
         left = deadline - time.perf_counter()
-        best = self._solve(domain, jm, paths, (), hint, opts.deterministic_time, left, stats)
+        best = self._solve(domain, jm, paths, (), hint, opts.deterministic_time, left, stats, (clock, trace))
         if best is None:  # no hint, and CP-SAT found no plan within its limits
             return self._none_found(domain, stats, clock)
         return _done(best, stats, clock)
@@ -189,9 +196,10 @@ class ExactPlanner:
         return _done(out, _limited(stats, limit, what), clock)
 
     def _solve(self, domain: Domain, jm: JointModel, paths: ShortestPaths, orders: Sequence[tuple[str, str]],
-               fallback: Solution | None, deterministic: float, wall: float, stats: ExactStats
-               ) -> Solution | None:
-        """The better of ``fallback`` and CP-SAT's best plan, timed exactly; the bound in stats."""
+               fallback: Solution | None, deterministic: float, wall: float, stats: ExactStats,
+               trace: tuple[float, list[list[float]]] | None = None) -> Solution | None:
+        """The better of ``fallback`` and CP-SAT's best plan, timed exactly; the bound in stats.
+        With ``trace`` (the call's start, a list), each plan CP-SAT finds is appended to it."""
         solver = cp_model.CpSolver()
         params = solver.parameters
         params.num_workers = self.options.workers
@@ -200,7 +208,7 @@ class ExactPlanner:
         params.max_deterministic_time = deterministic
         params.max_time_in_seconds = max(wall, 0.05)
         params.catch_sigint_signal = False  # Ctrl-C stops cemrs (CP-SAT's handler aborts the process after)
-        status = solver.solve(jm.model)
+        status = solver.solve(jm.model, _incumbents(*trace, jm.resolution) if trace is not None else None)
         stats["solver_status"] = solver.status_name(status).lower()
         stats["deterministic_time_used"] = round(solver.response_proto.deterministic_time, 3)
         if status not in (cp_model.OPTIMAL, cp_model.INFEASIBLE) and \
@@ -222,6 +230,18 @@ class ExactPlanner:
             stats["gap"] = 0.0 if best.makespan <= 0 else max(0.0, 1 - stats["lower_bound"] / best.makespan)
             stats["optimal"] = status == cp_model.OPTIMAL
         return best
+
+
+def _incumbents(clock: float, out: list[list[float]], resolution: float) -> cp_model.CpSolverSolutionCallback:
+    """A callback appending [seconds since ``clock``, makespan] of each plan CP-SAT finds to
+    ``out``; it only reads the solution, so the search and its plans are the same without it.
+    (Defined here, not at import, since ``cp_model`` loads OR-tools on first use.)"""
+
+    class Incumbents(cp_model.CpSolverSolutionCallback):
+        def on_solution_callback(self) -> None:
+            out.append([round(time.perf_counter() - clock, 4), self.objective_value * resolution])
+
+    return Incumbents()
 
 
 def _indexed(domain: Domain, s: Solution) -> tuple[list[tuple[int, ...]], list[list[int]], list[float]]:
