@@ -11,8 +11,9 @@ with ``exact`` alone, ``time_limit`` ``--time-limit`` seconds (default 120) and 
 ``deterministic_time`` that does not stop it first, on one worker (so that the wall clock
 it is given is its own), into ``build/reference-optima/`` (an interrupted run resumes), and
 writes ``optima.json``: for each problem exact's lower bound (``bound``, seconds, floored to
-0.01 s) and its plan, as ``optimum`` when the bound proves it (within 0.01 %: exact's model
-rounds times down), else as ``plan``, and the run (``by``). ``cemrs bench --bounds
+0.01 s) and its plan, as ``optimum`` when exact proved it (``optimal``: its model's optimum,
+times rounded down to 0.01 s) or the bound does (within 0.01 % or 0.05 s), else as ``plan``,
+and the run (``by``). ``cemrs bench --bounds
 benchmarks/reference/optima.json`` reads the bounds.
 """
 
@@ -60,7 +61,7 @@ def optima(time_limit: float, workers: int) -> None:
     subprocess.run([*CEMRS, "bench", "--planner", planner, str(REFERENCE), "-o", str(out),
                     "--workers", str(workers)], check=True)
     from cemrs_bench.rows import read_rows
-    from cemrs_bench.summary import OPTIMUM_TOLERANCE
+    from cemrs_bench.summary import proves
 
     found: dict[str, dict[str, object]] = {}
     rows = [r for r in read_rows(out / "runs.csv") if r.ref == planner and r.solved]
@@ -69,7 +70,7 @@ def optima(time_limit: float, workers: int) -> None:
             continue
         # the CSV's 4 decimals may round a bound up: floored to 0.01 s below it, it stays one
         bound = math.floor((r.lower_bound - 1e-4) * 100) / 100
-        proven = r.makespan / r.lower_bound - 1 <= OPTIMUM_TOLERANCE
+        proven = bool(r.optimal) or proves(bound, r.makespan)  # exact proved its model's optimum, or the bound does
         found[r.problem] = {("optimum" if proven else "plan"): r.makespan, "bound": bound, "by": planner}
     OPTIMA.write_text(json.dumps(found, indent=1, sort_keys=True) + "\n")
     proven_n = sum("optimum" in v for v in found.values())

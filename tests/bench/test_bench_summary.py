@@ -9,7 +9,7 @@ from bench_support import cemrs, error_line
 
 from cemrs_bench.problems import family_of
 from cemrs_bench.rows import BenchRow, as_csv, parse
-from cemrs_bench.summary import profile, rho, summarise, time_to_gap, with_gaps
+from cemrs_bench.summary import load_bounds, profile, rho, summarise, time_to_gap, with_gaps
 
 
 def row(problem: str, planner: str, status: str = "solved", makespan: float | None = None, **kw: object) -> BenchRow:
@@ -72,3 +72,14 @@ def test_a_bounds_file_that_is_not_problem_to_bound_is_one_line(tmp_path: Path, 
     line = error_line(cemrs(capsys, "bench", "--planner", "itags", "sar-1", "--bounds", str(bounds),
                             "-o", str(tmp_path / "o")))
     assert str(bounds) in line and "expected" in line
+
+
+def test_a_bounds_file_gives_its_bound_and_its_optimum_and_a_plan_reaching_it_is_proven(tmp_path: Path) -> None:
+    path = tmp_path / "optima.json"  # a bound of 99.5 alone would prove nothing
+    path.write_text('{"p1": {"optimum": 100.03, "bound": 99.5, "by": "exact"}, "p2": {"bound": 150}}')
+    bounds, optima = load_bounds(path)
+    assert bounds == {"p1": 99.5, "p2": 150.0} and optima == {"p1": 100.03}
+    runs = with_gaps([row("p1", "a", makespan=100.03), row("p2", "a", makespan=200.0)], bounds)
+    got = {p["problem"]: p for p in summarise(runs, ["a"], bounds, optima=optima)["per_problem"]}
+    assert got["p1"]["optimum_proven"] and not got["p2"]["optimum_proven"]
+    assert got["p1"]["bound_from"] == "--bounds"

@@ -38,6 +38,23 @@ def test_on_sar_1_it_proves_its_plan_optimal_and_no_worse_than_itags() -> None:
     assert 0 <= s.stats["gap"] < 1e-3  # 0 but for the model's rounding of times to 0.01 s
 
 
+def test_its_incumbents_over_time_start_with_the_hint_and_end_with_the_bound(capsys: pytest.CaptureFixture[str]
+                                                                            ) -> None:
+    s = exact(hint="itags").plan(sar_problem(6, 12, 0))
+    trace = s.stats["incumbent_seconds"]
+    assert trace[0][1] == s.stats["hint_makespan"] and len(trace) >= 2
+    times, makespans = [t for t, _ in trace], [m for _, m in trace]
+    assert times == sorted(times) and times[-1] <= s.stats["plan_seconds"]
+    assert makespans[1:] == sorted(makespans[1:], reverse=True)  # CP-SAT reports each better plan
+    assert min(makespans) >= s.stats["lower_bound"] - 1e-6 and s.makespan <= makespans[0] + 1e-6
+    from cemrs_core.cli.main import main
+
+    with pytest.raises(SystemExit) as done:
+        main(["plan", "sar-1", "--planner", "exact", "--format", "json", "--no-timings"])
+    assert done.value.code in (0, None)
+    assert "incumbent_seconds" not in json.loads(capsys.readouterr().out)["stats"]  # a timing
+
+
 def test_alone_within_a_small_effort_the_gap_is_what_the_bound_leaves() -> None:
     d = load_scenario("sar-4")
     s = ExactPlanner(ExactOptions(hint="", deterministic_time=0.05)).plan(d)

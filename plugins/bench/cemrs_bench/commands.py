@@ -110,7 +110,7 @@ def bench_cmd(cc: CommandContext, problems: tuple[str, ...], planners: tuple[str
     if not texts:
         raise CemrsError("give --planner NAME[:K=V,...] at least once (cemrs plugins lists the planners)")
     refs = _planners(texts, cc)
-    bounds = load_bounds(bounds_file) if bounds_file is not None else {}
+    bounds, optima = load_bounds(bounds_file) if bounds_file is not None else ({}, {})
     chosen = load_problems(problems, cc.plugins)
     timings = not cc.settings.no_timings
     specs = [RunSpec(p, r, cc.settings.seed, timings, timeout) for p in chosen for r in refs]
@@ -131,5 +131,5 @@ def bench_cmd(cc: CommandContext, problems: tuple[str, ...], planners: tuple[str
             r = bad[0]
             click.echo(f"cemrs: warning: {len(bad)} runs {what} (column error); the first, {r.problem} "
                        f"{r.planner}: {r.error}", err=True)
-    for path in write_report(output, rows, [r.label for r in refs], bounds, timings):
+    for path in write_report(output, rows, [r.label for r in refs], bounds, timings, optima):
         click.echo(f"cemrs: wrote {path}", err=True)

@@ -1,6 +1,6 @@
 """The bench's report: ``summary.json``, ``report.md`` and the figures, from the runs' rows.
 
-``write_report(out, rows, planners, bounds, timings)`` is what ``cemrs bench`` calls after its
+``write_report(out, rows, planners, bounds, timings, optima)`` is what ``cemrs bench`` calls after its
 runs; it only reads the rows (with their gaps), so a report can be rebuilt from a saved
 runs.csv. The same rows give the same bytes in every file.
 """
@@ -24,13 +24,14 @@ NO_TRACE_TIMINGS = "No time-to-gap plot: it is made of wall-clock times, which `
 
 
 def write_report(out: Path, rows: Sequence[BenchRow], planners: Sequence[str], bounds: dict[str, float],
-                 timings: bool = True) -> list[Path]:
+                 timings: bool = True, optima: dict[str, float] | None = None) -> list[Path]:
     """Write summary.json, report.md, performance_profile.{pdf,png} and, when it shows
     something, time_to_gap.{pdf,png} into ``out``."""
     from cemrs_bench import plots  # matplotlib when a report is drawn, not when the CLI starts
 
-    summary = summarise(rows, planners, bounds, timings)
-    traces = time_to_gap(rows) if timings else {}
+    summary = summarise(rows, planners, bounds, timings, optima)
+    found = time_to_gap(rows) if timings else {}
+    traces = {label: found[label] for label in planners if label in found}  # in the order given
     summary["time_to_gap"] = {label: {p: [[round(t, 4), round(g, 6)] for t, g in steps] for p, steps in runs.items()}
                               for label, runs in traces.items()}
     paths = [out / "summary.json", out / "report.md"]
@@ -38,17 +39,17 @@ def write_report(out: Path, rows: Sequence[BenchRow], planners: Sequence[str], b
     why_no_trace = NO_TRACE_TIMINGS if not timings else None if traces else NO_TRACE
     if traces:
         sizes = {r.problem: r.size for r in rows}
-        figures += plots.time_to_gap(out / "time_to_gap", traces, sizes, _points(rows, set(traces)))
+        figures += plots.time_to_gap(out / "time_to_gap", traces, sizes, _points(rows, planners, set(traces)))
     # derived from runs.csv and rewritten each run, each through a temporary file and a rename
     write_atomic(paths[0], json.dumps(summary, sort_keys=True, indent=2, ensure_ascii=False) + "\n", force=True)
     write_atomic(paths[1], markdown(summary, why_no_trace), force=True)
     return paths + figures
 
 
-def _points(rows: Sequence[BenchRow], traced: set[str]) -> list[dict[str, Any]]:
-    """Each untraced planner's median seconds and gap to the bound, per size."""
+def _points(rows: Sequence[BenchRow], planners: Sequence[str], traced: set[str]) -> list[dict[str, Any]]:
+    """Each untraced planner's median seconds and gap to the best plan, per size."""
     out = []
-    for label in dict.fromkeys(r.planner for r in rows):
+    for label in planners:
         if label in traced:
             continue
         for size in dict.fromkeys(r.size for r in rows):
@@ -127,7 +128,7 @@ def _what_was_run(summary: dict[str, Any]) -> list[str]:
            f"{', '.join(summary['sizes'])} robots x tasks); runs: {summary['runs']}; seed {seeds}"]
     proven = sum(p["optimum_proven"] for p in summary["per_problem"])
     bounded = sum(p["bound"] is not None for p in summary["per_problem"])
-    out.append(f"- proven lower bounds on {bounded} problems, the optimum proven on {proven}")
+    out.append(f"- proven lower bounds on {bounded} problems; the best plan found is a proven optimum on {proven}")
     if summary["unsolved"]:
         out.append(f"- solved by no planner: {', '.join(summary['unsolved'])}")
     if summary["bound_above_plan"]:
@@ -156,7 +157,8 @@ def _definitions(timings: bool) -> list[str]:
 def _problems(summary: dict[str, Any]) -> list[str]:
     planners = summary["planners"]
     lines = ["## Every problem", "", "Makespans in seconds; *best bound* from the planner named or the "
-             "--bounds file; ✓: the optimum is proven (best plan within 0.01 % of the bound).", "",
+             "--bounds file; ✓: the optimum is proven (the best plan within 0.01 % or 0.05 s of the bound, "
+             "a planner's proof, or the --bounds file's optimum reached).", "",
              "| problem | size | best bound | " + " | ".join(planners) + " |", "|" + "---|" * (3 + len(planners))]
     for p in summary["per_problem"]:
         bound = "—" if p["bound"] is None else f"{p['bound']:.1f} ({p['bound_from']})" + (

@@ -21,7 +21,15 @@ from typing import Any
 from cemrs_bench.rows import STATUSES, BenchRow, sort_key
 from cemrs_core.plugin import CemrsError, load_json, read_text
 
-OPTIMUM_TOLERANCE = 1e-4  # best / bound - 1 at most this: the optimum is proven (exact's model rounds times)
+# A plan this close to a bound is optimal: exact's model rounds its times down to 0.01 s
+# (its resolution), and a bounds file may floor its bounds to 0.01 s
+OPTIMUM_TOLERANCE = 1e-4  # of the plan's makespan
+OPTIMUM_SECONDS = 0.05  # or this many seconds, whichever is more
+
+
+def proves(bound: float | None, best: float | None) -> bool:
+    """Whether ``bound`` proves ``best`` optimal (within ``OPTIMUM_TOLERANCE`` or ``OPTIMUM_SECONDS``)."""
+    return best is not None and bound is not None and best - bound <= max(OPTIMUM_TOLERANCE * best, OPTIMUM_SECONDS)
 
 
 def rnd(x: float | None) -> float | None:
@@ -31,21 +39,26 @@ def rnd(x: float | None) -> float | None:
     return float(f"{x:.6g}") + 0.0
 
 
-def load_bounds(path: Path) -> dict[str, float]:
+def load_bounds(path: Path) -> tuple[dict[str, float], dict[str, float]]:
     """``{problem: {"bound": x} | {"optimum": x}}`` (seconds): proven lower bounds, an optimum
-    being one (``bound`` is read when both are given; other keys are not); the bench's own
-    reference set keeps them in ``benchmarks/reference/optima.json``."""
+    being one (``bound`` is read when both are given; other keys are not), and the optima; the
+    bench's own reference set keeps them in ``benchmarks/reference/optima.json``."""
     doc = load_json(read_text(path, "bounds file"), str(path))
     if not isinstance(doc, dict):
         raise CemrsError(f"{path}: expected an object of problem -> {{\"optimum\": s}} or {{\"bound\": s}}")
-    out: dict[str, float] = {}
+    bounds: dict[str, float] = {}
+    optima: dict[str, float] = {}
     for name, entry in doc.items():
-        value = entry.get("bound", entry.get("optimum")) if isinstance(entry, dict) else None
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
+        values = {k: entry.get(k) for k in ("bound", "optimum")} if isinstance(entry, dict) else {}
+        given = {k: v for k, v in values.items() if v is not None}
+        if not given or any(isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or v < 0
+                            for v in given.values()):
             raise CemrsError(f"{path}: problem '{name}': expected {{\"optimum\": s}} or {{\"bound\": s}}, "
                              "a number of seconds >= 0")
-        out[str(name)] = float(value)
-    return out
+        bounds[str(name)] = float(given["bound"] if "bound" in given else given["optimum"])
+        if "optimum" in given:
+            optima[str(name)] = float(given["optimum"])
+    return bounds, optima
 
 
 def bests(rows: Iterable[BenchRow], bounds: dict[str, float]) -> tuple[dict[str, float], dict[str, float]]:
@@ -100,8 +113,11 @@ def _size_key(size: str) -> tuple[int, int]:
 
 
 def summarise(rows: Sequence[BenchRow], planners: Sequence[str], bounds: dict[str, float],
-              timings: bool = True) -> dict[str, Any]:
-    """Everything report.md and the figures say, as summary.json holds it (docs/bench.md)."""
+              timings: bool = True, optima: dict[str, float] | None = None) -> dict[str, Any]:
+    """Everything report.md and the figures say, as summary.json holds it (docs/bench.md).
+    A problem's optimum is proven by a bound that ``proves`` its best plan, by a solved run
+    that says its plan, the best, is optimal (``exact``'s ``optimal``), or by an optimum of
+    the bounds file that the best plan reaches (``optima``)."""
     rows = sorted(rows, key=sort_key)
     best, bound = bests(rows, bounds)
     families = sorted({r.family for r in rows})
@@ -125,7 +141,9 @@ def summarise(rows: Sequence[BenchRow], planners: Sequence[str], bounds: dict[st
             "problem": name, "family": mine[0].family, "size": mine[0].size, "best": rnd(b),
             "best_by": sorted({r.planner for r in mine if r.solved and r.makespan == b}),
             "bound": rnd(lb), "bound_from": _bound_from(name, mine, bounds, lb),
-            "optimum_proven": b is not None and lb is not None and b / lb - 1 <= OPTIMUM_TOLERANCE,
+            "optimum_proven": proves(lb, b) or (b is not None and (
+                any(r.solved and r.optimal and r.makespan == b for r in mine)
+                or (name in (optima or {}) and b <= (optima or {})[name] * (1 + 1e-9)))),
             "makespan": {r.planner: rnd(r.makespan) for r in mine},
             "status": {r.planner: r.status for r in mine},
         })
