@@ -49,9 +49,7 @@ def test_its_incumbents_over_time_start_with_the_hint_and_end_with_the_bound(cap
     assert min(makespans) >= s.stats["lower_bound"] - 1e-6 and s.makespan <= makespans[0] + 1e-6
     from cemrs_core.cli.main import main
 
-    with pytest.raises(SystemExit) as done:
-        main(["plan", "sar-1", "--planner", "exact", "--format", "json", "--no-timings"])
-    assert done.value.code in (0, None)
+    main(["plan", "sar-1", "--planner", "exact", "--format", "json", "--no-timings"])
     assert "incumbent_seconds" not in json.loads(capsys.readouterr().out)["stats"]  # a timing
 
 
