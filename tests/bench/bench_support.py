@@ -58,7 +58,7 @@ class Team:
     def plan(self, domain):
         if self.mode == "raises":
             raise RuntimeError("the planner fell over")
-        if self.mode == "sleeps":
+        if self.mode == "waits" and domain.name != "cemrs-bench-warm-up":  # it hangs on every real problem
             time.sleep(600)
         team = Allocation({t.name: [r.name for r in domain.robots] for t in domain.tasks}, domain)
         s = schedule_allocation(domain, team)
@@ -71,5 +71,5 @@ class Team:
 @hookimpl
 def cemrs_planners():
     return [PlannerSpec(name=mode, description=f"team planner that {mode}", factory=lambda o, s, m=mode: Team(m))
-            for mode in ("team", "halves", "raises", "sleeps")]
+            for mode in ("team", "halves", "raises", "waits")]
 '''

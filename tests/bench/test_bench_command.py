@@ -5,12 +5,15 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
+import subprocess
+import time
 from pathlib import Path
 
 import pytest
 import yaml
 from bench_support import BAD_PLANNERS, cemrs, error_line, rows
-from conftest import install_dist, run_cli
+from conftest import CEMRS, install_dist, run_cli
 
 from cemrs_core.scenarios.catalog import builtin_path
 
@@ -104,7 +107,7 @@ def test_a_plan_the_check_refuses_a_planner_that_raises_and_one_that_hangs(tmp_p
                         {"bad": "bad_planners"})
     env = {"PYTHONPATH": os.pathsep.join([str(site), os.environ.get("PYTHONPATH", "")])}
     out = tmp_path / "out"
-    ran = run_cli("bench", *(f"--planner={p}" for p in ("team", "halves", "raises", "sleeps")), "sar-1",
+    ran = run_cli("bench", *(f"--planner={p}" for p in ("team", "halves", "raises", "waits")), "sar-1",
                   "-o", str(out), "--in-process", "--timeout", "3", env=env)
     assert ran.returncode == 0, ran.stderr
     got = {r["planner"]: r for r in rows(out)}
@@ -113,10 +116,10 @@ def test_a_plan_the_check_refuses_a_planner_that_raises_and_one_that_hangs(tmp_p
     assert "makespan" in got["halves"]["error"] and got["halves"]["gap_best"] == ""
     assert got["raises"]["status"] == "failed"
     assert "planner 'raises' failed in plan: RuntimeError: the planner fell over" in got["raises"]["error"]
-    assert got["sleeps"] == {**got["sleeps"], "status": "failed", "error": "no answer within 3 s (--timeout)"}
+    assert got["waits"] == {**got["waits"], "status": "failed", "error": "no answer within 3 s (--timeout)"}
     assert "1 runs made a plan the check refused (column error); the first, sar-1 halves: the check:" in ran.stderr
     report = (out / "report.md").read_text()
-    assert "- sar-1, halves (invalid): the check: " in report and "| sar | 4x7 | sleeps | 0/1 (1 failed) |" in report
+    assert "- sar-1, halves (invalid): the check: " in report and "| sar | 4x7 | waits | 0/1 (1 failed) |" in report
 
 
 def test_folders_labels_and_bounds(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -176,3 +179,26 @@ def test_on_a_local_dask_cluster(tmp_path: Path) -> None:
     ran = run_cli("bench", "--planner", "itags", "sar-1", "-o", str(out), "--workers", "1")
     assert ran.returncode == 0, ran.stderr
     assert [r["status"] for r in rows(out)] == ["solved"]
+
+
+def test_ctrl_c_stops_the_bench_and_its_run_at_once_keeping_the_runs_done(tmp_path: Path) -> None:
+    site = install_dist(tmp_path / "site", "bad-planners", {"bad_planners.py": BAD_PLANNERS},
+                        {"bad": "bad_planners"})
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(site), os.environ.get("PYTHONPATH", "")])}
+    out = tmp_path / "out"
+
+    def interactive() -> None:  # as a terminal starts it: SIGINT at its default, a group of its own
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        os.setsid()
+
+    bench = subprocess.Popen([*CEMRS, "bench", "--planner", "team", "--planner", "waits", "sar-1", "-o", str(out),
+                              "--in-process"], env=env, preexec_fn=interactive,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    while not (out / "runs.csv").exists() or "team" not in (out / "runs.csv").read_text():
+        time.sleep(0.1)  # the team's run is done, and the waiting planner's has begun
+    time.sleep(2)
+    os.killpg(bench.pid, signal.SIGINT)  # Ctrl-C: the terminal signals the whole foreground group
+    began = time.monotonic()
+    _, err = bench.communicate(timeout=60)
+    assert bench.returncode == 130 and "cemrs: aborted" in err and time.monotonic() - began < 2
+    assert [r["planner"] for r in rows(out)] == ["team"]  # the finished run is kept, the stopped one not

@@ -21,6 +21,7 @@ from collections.abc import Callable
 from typing import TypeVar
 
 T = TypeVar("T")
+_RUNNING: set[int] = set()  # this process's children still planning (stop_all stops them)
 
 
 class ChildFailed(Exception):
@@ -45,6 +46,7 @@ def in_child(job: Callable[[], T], timeout: float | None = None) -> T:
     if pid == 0:
         _child(job, read, write)
     os.close(write)
+    _RUNNING.add(pid)
     try:
         os.setpgid(pid, pid)  # also done in the child: whichever runs first
     except OSError:
@@ -56,6 +58,7 @@ def in_child(job: Callable[[], T], timeout: float | None = None) -> T:
         raise
     finally:
         os.close(read)
+        _RUNNING.discard(pid)
     if data is None:
         _kill(pid)
         raise ChildFailed(f"no answer within {timeout:g} s (--timeout)", timed_out=True)
@@ -104,14 +107,27 @@ def _read_all(fd: int, deadline: float | None) -> bytes | None:
         chunks.append(chunk)
 
 
-def _kill(pid: int) -> None:
-    """The child and everything it forked, stopped and reaped."""
-    for kill in (lambda: os.killpg(pid, signal.SIGKILL), lambda: os.kill(pid, signal.SIGKILL)):
+def stop_all() -> int:
+    """Stop every child of this process still planning (a bench interrupted: a Dask worker is
+    told to, so that its run ends now rather than when its planner does); each waiting
+    ``in_child`` then raises ``ChildFailed``. The number stopped."""
+    return sum(_signal(pid) for pid in list(_RUNNING))
+
+
+def _signal(pid: int) -> bool:
+    """SIGKILL to the child's process group (what it forked too), or to the child alone."""
+    for kill in (os.killpg, os.kill):
         try:
-            kill()
-            break
+            kill(pid, signal.SIGKILL)
+            return True
         except OSError:
             continue
+    return False
+
+
+def _kill(pid: int) -> None:
+    """The child and everything it forked, stopped and reaped."""
+    _signal(pid)
     try:
         os.waitpid(pid, 0)
     except OSError:

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cemrs_bench.isolate import ChildFailed, in_child
+from cemrs_bench.isolate import ChildFailed, in_child, stop_all
 from cemrs_bench.problems import Problem
 from cemrs_bench.progress import RunProgress
 from cemrs_bench.rows import BenchRow, Key, appender, read_rows, reread, write_rows
@@ -222,6 +222,10 @@ def _execute(todo: Sequence[RunSpec], scheduler: str | None, workers: int | None
     client, close = _connect(scheduler, workers, len(todo))
     try:
         yield _finished(client, todo)
+    except BaseException:  # Ctrl-C, or an error here: the workers' runs stop now, not when their planners end
+        with contextlib.suppress(Exception):
+            client.run(stop_all)
+        raise
     finally:
         close()
 
