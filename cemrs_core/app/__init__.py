@@ -29,6 +29,7 @@ if TYPE_CHECKING:
     from cemrs_core.app.scoring import COLUMNS, LATER_COLUMNS, RepairMade, RunRow, Score, score
     from cemrs_core.app.sources import is_format_1, open_scenario
     from cemrs_core.app.trial import RunResult, changes_plan, run_operator
+    from cemrs_core.base.safeio import output_folder
     from cemrs_core.model.truth import Truth, parse_truth
     from cemrs_core.plugin.boundary import CheckedPlanner, guard
     from cemrs_core.scenarios.catalog import builtin_names

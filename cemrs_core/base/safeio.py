@@ -9,11 +9,13 @@ Every failure is one line naming the file.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
 import stat
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -308,3 +310,21 @@ def _link(tmp: str, path: Path) -> None:
         os.replace(tmp, path)
         return
     os.unlink(tmp)
+
+
+@contextlib.contextmanager
+def output_folder(path: Path) -> Iterator[None]:
+    """Create a command's output folder now (an unwritable place is refused before any run),
+    and remove it again if the command then fails with the folder still empty, as a
+    scheduler that cannot be reached does."""
+    made = not path.exists()
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise CemrsError(f"{path}: cannot create: {exc.strerror or exc}") from None
+    try:
+        yield
+    except BaseException:
+        if made and path.is_dir() and not any(path.iterdir()):
+            path.rmdir()
+        raise

@@ -10,8 +10,6 @@ planner's budgets are work, not wall clock).
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -22,7 +20,7 @@ from cemrs_bench.report import write_report
 from cemrs_bench.rows import read_rows, write_rows
 from cemrs_bench.runner import TIMEOUT, PlannerRef, RunSpec, parse_planner, run_many
 from cemrs_bench.summary import load_bounds, with_gaps
-from cemrs_core.app import CommandContext, pass_command_context
+from cemrs_core.app import CommandContext, output_folder, pass_command_context
 from cemrs_core.plugin import CemrsError
 
 # The global options a bench takes; --planner as the default of its own, --format does not apply
@@ -44,23 +42,6 @@ def _check_workers(scheduler: str | None, workers: int | None, in_process: bool)
         raise CemrsError("--scheduler runs on that scheduler's workers; give no --in-process or --workers with it")
     if in_process and workers is not None:
         raise CemrsError("--workers is for the local Dask cluster; give no --in-process with it")
-
-
-@contextlib.contextmanager
-def _output_folder(path: Path) -> Iterator[None]:
-    """Create ``path`` now (an unwritable place is refused before any run), and remove it
-    again if the command then fails with the folder still empty."""
-    made = not path.exists()
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise CemrsError(f"{path}: cannot create: {exc.strerror or exc}") from None
-    try:
-        yield
-    except BaseException:
-        if made and path.is_dir() and not any(path.iterdir()):
-            path.rmdir()
-        raise
 
 
 def _planners(texts: tuple[str, ...], cc: CommandContext) -> list[PlannerRef]:
@@ -115,7 +96,7 @@ def bench_cmd(cc: CommandContext, problems: tuple[str, ...], planners: tuple[str
     timings = not cc.settings.no_timings
     specs = [RunSpec(p, r, cc.settings.seed, timings, timeout) for p in chosen for r in refs]
     csv_path = output / "runs.csv"
-    with _output_folder(output):
+    with output_folder(output):
         rows = with_gaps(run_many(specs, csv_path=csv_path, scheduler=scheduler, workers=workers,
                                   in_process=in_process), bounds)
     # the gaps are among this bench's runs: its rows get them, rows of other planners kept in the file none

@@ -27,10 +27,10 @@ from typing import Any
 
 import click
 
-from cemrs_core.app import CommandContext, RunRow, pass_command_context
+from cemrs_core.app import CommandContext, RunRow, output_folder, pass_command_context
 from cemrs_core.plugin import DEFAULTS, CemrsError, write_atomic
 from cemrs_study import runner
-from cemrs_study.cliutil import check_workers, output_folder, refuse_unsupported
+from cemrs_study.cliutil import check_workers, refuse_unsupported
 from cemrs_study.commands import file_specs
 from cemrs_study.knee import find_knee
 from cemrs_study.summary import fixed_pct, injected, rnd

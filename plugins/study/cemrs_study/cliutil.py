@@ -2,10 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
-from pathlib import Path
-
 from cemrs_core.app import CommandContext
 from cemrs_core.plugin import CemrsError
 
@@ -29,21 +25,3 @@ def check_workers(scheduler: str | None, workers: int | None, in_process: bool) 
         raise CemrsError("--scheduler runs on that scheduler's workers; give no --in-process or --workers with it")
     if in_process and workers is not None:
         raise CemrsError("--workers is for the local Dask cluster; give no --in-process with it")
-
-
-@contextlib.contextmanager
-def output_folder(path: Path) -> Iterator[None]:
-    """Create ``path`` now (an unwritable place is refused before any run), and remove it
-    again if the command then fails with the folder still empty, as a scheduler that
-    cannot be reached does."""
-    made = not path.exists()
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise CemrsError(f"{path}: cannot create: {exc.strerror or exc}") from None
-    try:
-        yield
-    except BaseException:
-        if made and path.is_dir() and not any(path.iterdir()):
-            path.rmdir()
-        raise

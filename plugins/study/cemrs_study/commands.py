@@ -16,9 +16,9 @@ from pathlib import Path
 
 import click
 
-from cemrs_core.app import CommandContext, load_with_truth, parse_ref, pass_command_context
+from cemrs_core.app import CommandContext, load_with_truth, output_folder, parse_ref, pass_command_context
 from cemrs_core.plugin import DEFAULTS, CemrsError
-from cemrs_study.cliutil import check_workers, output_folder, refuse_unsupported
+from cemrs_study.cliutil import check_workers, refuse_unsupported
 from cemrs_study.report import write_report
 from cemrs_study.runner import BUDGET, RunSpec, run_many, study_specs
 
